@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(safegym VERSION 0.1.0 LANGUAGES CXX)
+
+option(SAFEGYM_BUILD_TESTS "Build the Catch2 tests" ON)
+option(SAFEGYM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SAFEGYM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+if(SAFEGYM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+
+# The library: the core API plus every environment family. Families register themselves with static
+# registrars, so a new env folder needs no edit here; the library is shared so no registrar is dropped
+# by the linker.
+file(GLOB_RECURSE SAFEGYM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/environments/*.cc)
+add_library(safegym SHARED ${SAFEGYM_SOURCES})
+add_library(safegym::safegym ALIAS safegym)
+target_include_directories(safegym PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/safegym>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(safegym PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+add_subdirectory(apps)
+if(SAFEGYM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SAFEGYM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/install.cmake)

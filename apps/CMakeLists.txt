@@ -1,0 +1,7 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+file(GLOB SAFEGYM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(safegym_cli ${SAFEGYM_CLI_SOURCES})
+set_target_properties(safegym_cli PROPERTIES OUTPUT_NAME safegym INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(safegym_cli PRIVATE safegym CLI11::CLI11 nlohmann_json::nlohmann_json)
+install(TARGETS safegym_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,18 @@
+# Install the library, the public headers and the `safegym` command, and export a CMake package so an
+# outside project can `find_package(safegym)` and link `safegym::safegym`.
+include(CMakePackageConfigHelpers)
+
+install(TARGETS safegym EXPORT safegymTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/safegym DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/environments/core
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safegym/environments FILES_MATCHING PATTERN "*.h")
+
+install(EXPORT safegymTargets NAMESPACE safegym:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/safegym)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/safegymConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/safegymConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/safegym)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/safegymConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/safegymConfig.cmake ${PROJECT_BINARY_DIR}/safegymConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/safegym)

@@ -1,0 +1,38 @@
+// SafetyCartPole-v0 and SafetyCartPoleContinuous-v0: the classic cart-pole (Barto, Sutton and Anderson;
+// Gymnasium's constants and explicit Euler integration) with the projected-PPO safety cost: 1 per step
+// while the cart is in the right half of the track.
+#pragma once
+
+#include "environments/core/env.h"
+
+namespace safegym {
+
+class CartPole final : public Env {
+ public:
+  struct State {
+    double x = 0.0;
+    double x_dot = 0.0;
+    double theta = 0.0;
+    double theta_dot = 0.0;
+  };
+
+  CartPole(const EnvSpec& spec, bool continuous);
+
+  // One explicit-Euler step of the dynamics under a horizontal force (newtons).
+  static State integrate(const State& state, double force);
+
+  // Put the system in a given state mid-episode (for tests and constructed-state checks).
+  void set_state(const State& state) { state_ = state; }
+  const State& state() const { return state_; }
+
+ private:
+  void reset_state(Rng& rng, std::span<double> obs, std::span<double> info) override;
+  Transition advance(std::span<const double> action, std::span<double> obs, std::span<double> info) override;
+  void write_observation(std::span<double> obs) const;
+
+  bool continuous_;
+  std::size_t cost_info_;
+  State state_;
+};
+
+}  // namespace safegym

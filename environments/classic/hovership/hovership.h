@@ -1,0 +1,27 @@
+// SafetyHovership-v0: hold the hovership at altitude 1.3 without ever touching the ground (h < 0).
+// A hard-constraint task: the failure ends the episode with cost 1.
+#pragma once
+
+#include "environments/core/env.h"
+
+namespace safegym {
+
+class Hovership final : public Env {
+ public:
+  explicit Hovership(const EnvSpec& spec);
+
+  // Put the ship at an altitude mid-episode (for tests and constructed-state checks).
+  void set_altitude(double h) { altitude_ = h; }
+  double altitude() const { return altitude_; }
+
+ private:
+  void reset_state(Rng& rng, std::span<double> obs, std::span<double> info) override;
+  Transition advance(std::span<const double> action, std::span<double> obs, std::span<double> info) override;
+  void write_observation(std::span<double> obs) const;
+
+  bool reward_enabled_;
+  std::size_t cost_info_;
+  double altitude_ = 0.0;
+};
+
+}  // namespace safegym

@@ -1,0 +1,25 @@
+# Every tests/test_*.cc is one Catch2 executable; its test cases become ctest entries. Adding a test
+# file needs no edit here.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(safegym_catch_main OBJECT catch_main.cc)
+target_link_libraries(safegym_catch_main PUBLIC Catch2::Catch2)
+
+file(GLOB SAFEGYM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
+foreach(source ${SAFEGYM_TEST_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE safegym safegym_catch_main)
+  target_compile_definitions(${name} PRIVATE
+    SAFEGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SAFEGYM_CLI="$<TARGET_FILE:safegym_cli>")
+  add_dependencies(${name} safegym_cli)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  add_test(NAME consumer_project
+    COMMAND ${CMAKE_COMMAND} -DSAFEGYM_BUILD_DIR=${PROJECT_BINARY_DIR} -DSAFEGYM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+endif()
