@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Install every Debian package that building, testing and running safegym needs.
+# Non-interactive and idempotent: packages already installed are skipped, and apt is not touched at all
+# when nothing is missing.
+set -euo pipefail
+
+packages=(
+  g++ cmake make pkg-config    # toolchain
+  catch2                       # tests (Catch2 v2)
+  libbenchmark-dev             # bench/
+  libcli11-dev                 # the safegym command's flags
+  nlohmann-json3-dev           # --json output and result files
+  python3                      # bench/run_benchmarks.sh table
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then
+    sudo_cmd=(sudo)
+  else
+    echo "setup: need root (or sudo) to install: ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"
