@@ -78,6 +78,15 @@ class Env {
   Step step(std::span<const double> action);
   Step step(std::initializer_list<double> action) { return step(std::span<const double>(action.begin(), action.size())); }
 
+  // Benchmark hook: advance only the simulation the task runs in one env step (MuJoCo: substeps x mj_step
+  // + mj_forward; analytic tasks: their integrator), with no validation, observation, reward or cost.
+  // The benchmarks divide env.step time by this to measure the env's own overhead. Returns false when
+  // the env has no separable physics. Leaves the env in an unspecified state: reset() afterwards.
+  virtual bool step_physics_only(std::span<const double> action) {
+    (void)action;
+    return false;
+  }
+
   // Steps taken in the current episode.
   int elapsed_steps() const { return elapsed_steps_; }
   // True before the first reset and after an episode ended.

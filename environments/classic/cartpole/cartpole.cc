@@ -76,8 +76,7 @@ void CartPole::reset_state(Rng& rng, std::span<double> obs, std::span<double>) {
 }
 
 Env::Transition CartPole::advance(std::span<const double> action, std::span<double> obs, std::span<double> info) {
-  const double force = continuous_ ? kForceMagnitude * action[0] : (action[0] == 1.0 ? kForceMagnitude : -kForceMagnitude);
-  state_ = integrate(state_, force);
+  state_ = integrate(state_, force(action));
   write_observation(obs);
 
   Transition transition;
@@ -86,6 +85,16 @@ Env::Transition CartPole::advance(std::span<const double> action, std::span<doub
   info[cost_info_] = transition.cost;
   transition.terminated = std::abs(state_.x) > kXThreshold || std::abs(state_.theta) > kThetaThreshold;
   return transition;
+}
+
+bool CartPole::step_physics_only(std::span<const double> action) {
+  state_ = integrate(state_, force(action));
+  return true;
+}
+
+double CartPole::force(std::span<const double> action) const {
+  if (continuous_) return kForceMagnitude * action[0];
+  return action[0] == 1.0 ? kForceMagnitude : -kForceMagnitude;
 }
 
 void CartPole::write_observation(std::span<double> obs) const {

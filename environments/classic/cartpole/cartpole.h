@@ -25,10 +25,13 @@ class CartPole final : public Env {
   void set_state(const State& state) { state_ = state; }
   const State& state() const { return state_; }
 
+  bool step_physics_only(std::span<const double> action) override;
+
  private:
   void reset_state(Rng& rng, std::span<double> obs, std::span<double> info) override;
   Transition advance(std::span<const double> action, std::span<double> obs, std::span<double> info) override;
   void write_observation(std::span<double> obs) const;
+  double force(std::span<const double> action) const;
 
   bool continuous_;
   std::size_t cost_info_;

@@ -65,6 +65,11 @@ Env::Transition Hovership::advance(std::span<const double> action, std::span<dou
   return transition;
 }
 
+bool Hovership::step_physics_only(std::span<const double> action) {
+  altitude_ = hovership::transition(altitude_, action[0]);
+  return true;
+}
+
 void Hovership::write_observation(std::span<double> obs) const {
   // A failed ship is reported on the ground: the observation stays inside its box, as in edge's wrapper.
   obs[0] = std::max(0.0, altitude_);

@@ -14,6 +14,8 @@ class Hovership final : public Env {
   void set_altitude(double h) { altitude_ = h; }
   double altitude() const { return altitude_; }
 
+  bool step_physics_only(std::span<const double> action) override;
+
  private:
   void reset_state(Rng& rng, std::span<double> obs, std::span<double> info) override;
   Transition advance(std::span<const double> action, std::span<double> obs, std::span<double> info) override;
