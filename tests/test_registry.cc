@@ -58,3 +58,8 @@ TEST_CASE("registering an id twice is an error") {
   duplicate.spec.params.clear();
   CHECK_THROWS_WITH(safegym::register_env(duplicate), Contains("registered twice"));
 }
+
+TEST_CASE("max_episode_steps beyond int range is rejected, not wrapped") {
+  CHECK_THROWS_WITH(safegym::make("SafetyCartPole-v0(max_episode_steps=2147483648)"), Contains("is outside"));
+  CHECK(safegym::make("SafetyCartPole-v0(max_episode_steps=2147483647)")->spec().max_episode_steps == 2147483647);
+}

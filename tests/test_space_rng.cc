@@ -44,6 +44,7 @@ TEST_CASE("Space helpers") {
   CHECK(safegym::contains(box, std::vector<double>{0.5, 100.0}));
   CHECK_FALSE(safegym::contains(box, std::vector<double>{1.5, 0.0}));
   CHECK_FALSE(safegym::contains(box, std::vector<double>{0.0}));
+  CHECK_FALSE(safegym::contains(box, std::vector<double>{0.0, std::numeric_limits<double>::infinity()}));
   CHECK(safegym::contains(discrete, std::vector<double>{2.0}));
   CHECK_FALSE(safegym::contains(discrete, std::vector<double>{3.0}));
   CHECK_FALSE(safegym::contains(discrete, std::vector<double>{0.5}));

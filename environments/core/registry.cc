@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -46,7 +47,8 @@ const EnvRegistration& find_registration(const std::string& id) {
 
 ParamSpec max_episode_steps_param(int default_steps) {
   return ParamSpec{"max_episode_steps", ParamType::Int, static_cast<std::int64_t>(default_steps),
-                   "steps after which an episode is truncated (the time limit)", 1.0, std::nullopt, {}};
+                   "steps after which an episode is truncated (the time limit)", 1.0,
+                   static_cast<double>(std::numeric_limits<int>::max()), {}};
 }
 
 }  // namespace

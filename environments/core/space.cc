@@ -53,7 +53,7 @@ bool contains(const Space& space, std::span<const double> value) {
   }
   const auto& box = std::get<Box>(space);
   for (std::size_t i = 0; i < value.size(); ++i) {
-    if (std::isnan(value[i]) || value[i] < box.low[i] || value[i] > box.high[i]) return false;
+    if (!std::isfinite(value[i]) || value[i] < box.low[i] || value[i] > box.high[i]) return false;
   }
   return true;
 }
