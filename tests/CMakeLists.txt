@@ -1,6 +1,7 @@
 # Every tests/test_*.cc is one Catch2 executable; its test cases become ctest entries. Adding a test
 # file needs no edit here.
 find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(Catch)
 
 add_library(safegym_catch_main OBJECT catch_main.cc)
@@ -11,6 +12,7 @@ foreach(source ${SAFEGYM_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE safegym safegym_catch_main)
+  target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     SAFEGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SAFEGYM_CLI="$<TARGET_FILE:safegym_cli>")
@@ -23,3 +25,11 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
     COMMAND ${CMAKE_COMMAND} -DSAFEGYM_BUILD_DIR=${PROJECT_BINARY_DIR} -DSAFEGYM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 endif()
+
+# Golden trajectories: the rollout and hash code shared by test_golden and the tool that rewrites tests/golden/
+# (run by scripts/regen_golden.sh). The tool's name does not start with test_, so the loop above skips it.
+add_library(safegym_golden_rollout STATIC golden_rollout.cc)
+target_link_libraries(safegym_golden_rollout PUBLIC safegym)
+target_link_libraries(test_golden PRIVATE safegym_golden_rollout)
+add_executable(safegym_golden_tool golden_tool.cc)
+target_link_libraries(safegym_golden_tool PRIVATE safegym_golden_rollout)

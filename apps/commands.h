@@ -1,0 +1,24 @@
+// The subcommands of the `safegym` program. Each adds itself to the CLI11 app in its own file; main.cc
+// only wires them up and turns exceptions into one-line errors and exit codes.
+#pragma once
+
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+namespace safegym::cli {
+
+// A command line that parsed but does not make sense (bad --grid text, missing ID): exit code 2, like a
+// CLI11 parse error. Every other exception a command throws is a runtime error: exit code 1.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void add_list_command(CLI::App& app);
+void add_info_command(CLI::App& app);
+void add_rollout_command(CLI::App& app);
+void add_viability_command(CLI::App& app);
+void add_docs_command(CLI::App& app);
+
+}  // namespace safegym::cli

@@ -1,0 +1,80 @@
+#include "apps/env_json.h"
+
+#include <cmath>
+
+namespace safegym::cli {
+namespace {
+
+Json bound_json(double bound) {
+  if (std::isinf(bound)) return bound > 0 ? "inf" : "-inf";
+  return bound;
+}
+
+Json bounds_json(const std::vector<double>& bounds) {
+  Json array = Json::array();
+  for (double bound : bounds) array.push_back(bound_json(bound));
+  return array;
+}
+
+// An Int parameter's limits are written as integers, like its values.
+Json limit_json(const ParamSpec& spec, double limit) {
+  if (spec.type == ParamType::Int) return static_cast<std::int64_t>(limit);
+  return limit;
+}
+
+}  // namespace
+
+Json space_json(const Space& space) {
+  if (const auto* discrete = std::get_if<Discrete>(&space)) return Json{{"type", "discrete"}, {"n", discrete->n}};
+  const auto& box = std::get<Box>(space);
+  return Json{{"type", "box"}, {"shape", box.shape}, {"low", bounds_json(box.low)}, {"high", bounds_json(box.high)}};
+}
+
+Json param_value_json(const ParamValue& value) {
+  return std::visit([](const auto& alternative) { return Json(alternative); }, value);
+}
+
+Json param_json(const ParamSpec& spec, const ParamValue& value) {
+  Json param{{"name", spec.name},
+             {"type", type_name(spec.type)},
+             {"default", param_value_json(spec.default_value)},
+             {"value", param_value_json(value)},
+             {"doc", spec.doc}};
+  if (!spec.choices.empty()) param["choices"] = spec.choices;
+  if (spec.min) param["min"] = limit_json(spec, *spec.min);
+  if (spec.max) param["max"] = limit_json(spec, *spec.max);
+  return param;
+}
+
+Json spec_summary_json(const EnvSpec& spec) {
+  return Json{{"id", spec.id},
+              {"max_episode_steps", spec.max_episode_steps},
+              {"cost_limit", spec.cost_limit},
+              {"reference_gamma", spec.reference_gamma},
+              {"hard_constraint", spec.hard_constraint}};
+}
+
+Json env_info_json(const Env& env) {
+  const EnvSpec& spec = env.spec();
+  Json layout = Json::array();
+  for (const ObsSlice& slice : env.observation_layout()) {
+    layout.push_back(Json{{"name", slice.name}, {"offset", slice.offset}, {"size", slice.size}});
+  }
+  Json params = Json::array();
+  for (const ParamSpec& param : spec.param_specs) params.push_back(param_json(param, spec.param(param.name)));
+
+  Json info{{"id", spec.id},
+            {"full_id", spec.full_id()},
+            {"description", spec.description},
+            {"reward_description", spec.reward_description},
+            {"cost_description", spec.cost_description},
+            {"observation_space", space_json(env.observation_space())},
+            {"action_space", space_json(env.action_space())},
+            {"observation_layout", std::move(layout)},
+            {"info_names", env.info_names()}};
+  info.update(spec_summary_json(spec));  // `id` is already there and keeps its place; the limits follow
+  info["params"] = std::move(params);
+  return info;
+}
+
+}  // namespace safegym::cli

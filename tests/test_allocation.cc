@@ -1,0 +1,134 @@
+// No heap allocation in step() in steady state (design.md, Performance rules), and none in reset() either.
+// This executable replaces the global operator new and delete with counting versions; the library resolves
+// them to these too, so allocations inside the envs are counted.
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+#include <safegym/safegym.h>
+
+namespace {
+
+std::atomic<bool> counting{false};
+std::atomic<std::size_t> allocations{0};
+
+constexpr std::size_t kDefaultAlignment = __STDCPP_DEFAULT_NEW_ALIGNMENT__;
+
+void* allocate(std::size_t size, std::size_t alignment = kDefaultAlignment) noexcept {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  if (size == 0) size = 1;  // new must return a unique pointer even for zero bytes
+  if (alignment <= kDefaultAlignment) return std::malloc(size);
+  void* memory = nullptr;
+  return posix_memalign(&memory, alignment, size) == 0 ? memory : nullptr;
+}
+
+void* allocate_or_throw(std::size_t size, std::size_t alignment = kDefaultAlignment) {
+  void* memory = allocate(size, alignment);
+  if (!memory) throw std::bad_alloc();
+  return memory;
+}
+
+// The number of heap allocations made while running `call`.
+template <typename Call>
+std::size_t count_allocations(Call&& call) {
+  allocations.store(0);
+  counting.store(true);
+  call();
+  counting.store(false);
+  return allocations.load();
+}
+
+}  // namespace
+
+void* operator new(std::size_t size) { return allocate_or_throw(size); }
+void* operator new[](std::size_t size) { return allocate_or_throw(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  return allocate_or_throw(size, static_cast<std::size_t>(alignment));
+}
+void* operator new[](std::size_t size, std::align_val_t alignment) {
+  return allocate_or_throw(size, static_cast<std::size_t>(alignment));
+}
+void* operator new(std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  return allocate(size, static_cast<std::size_t>(alignment));
+}
+void* operator new[](std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  return allocate(size, static_cast<std::size_t>(alignment));
+}
+
+// malloc and posix_memalign memory are both released with free.
+void operator delete(void* memory) noexcept { std::free(memory); }
+void operator delete[](void* memory) noexcept { std::free(memory); }
+void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
+void operator delete[](void* memory, std::size_t) noexcept { std::free(memory); }
+void operator delete(void* memory, std::align_val_t) noexcept { std::free(memory); }
+void operator delete[](void* memory, std::align_val_t) noexcept { std::free(memory); }
+void operator delete(void* memory, std::size_t, std::align_val_t) noexcept { std::free(memory); }
+void operator delete[](void* memory, std::size_t, std::align_val_t) noexcept { std::free(memory); }
+void operator delete(void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
+void operator delete[](void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
+void operator delete(void* memory, std::align_val_t, const std::nothrow_t&) noexcept { std::free(memory); }
+void operator delete[](void* memory, std::align_val_t, const std::nothrow_t&) noexcept { std::free(memory); }
+
+namespace {
+
+constexpr std::uint64_t kSeed = 11;
+constexpr int kWarmUpSteps = 100;
+constexpr int kMeasuredSteps = 1000;
+constexpr int kEpisodeLimit = 100;
+
+struct AllocationTally {
+  int resets = 0;
+  std::size_t step_allocations = 0;
+  std::size_t reset_allocations = 0;
+};
+
+// Steps `env` with uniformly sampled actions, calling reset() whenever an episode ends, and counts the
+// allocations of step() and reset() separately.
+AllocationTally play(safegym::Env& env, safegym::Rng& action_rng, std::vector<double>& action, int steps) {
+  AllocationTally tally;
+  for (int i = 0; i < steps; ++i) {
+    safegym::sample(env.action_space(), action_rng, action);
+    bool ended = false;
+    tally.step_allocations += count_allocations([&] {
+      const safegym::Step step = env.step(action);
+      ended = step.terminated || step.truncated;
+    });
+    if (!ended) continue;
+    tally.reset_allocations += count_allocations([&] { env.reset(); });
+    ++tally.resets;
+  }
+  return tally;
+}
+
+}  // namespace
+
+TEST_CASE("the allocation counter sees allocations made inside the library", "[allocation]") {
+  const std::string id = safegym::list_envs().front();
+  REQUIRE(count_allocations([&] { safegym::make(id); }) > 0);
+}
+
+TEST_CASE("step() and reset() allocate nothing in steady state", "[allocation]") {
+  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  CAPTURE(id);
+  // A time limit of at most kEpisodeLimit steps makes sure resets happen in the measured steps.
+  const int limit = std::min(safegym::registered_spec(id).max_episode_steps, kEpisodeLimit);
+  const auto env = safegym::make(id, {{"max_episode_steps", std::int64_t{limit}}});
+  safegym::Rng action_rng(kSeed);
+  std::vector<double> action(safegym::flat_size(env->action_space()));
+  env->reset(kSeed);
+  play(*env, action_rng, action, kWarmUpSteps);
+
+  const AllocationTally tally = play(*env, action_rng, action, kMeasuredSteps);
+  INFO(kMeasuredSteps << " steps, " << tally.resets << " resets");
+  REQUIRE(tally.resets > 0);
+  CHECK(tally.step_allocations == 0);
+  CHECK(tally.reset_allocations == 0);
+}
