@@ -1,0 +1,23 @@
+# Google Benchmark programs: every bench/bench_*.cc is one executable. bench/run_benchmarks.sh runs
+# bench_envs and prints the table of env steps/s, raw-physics steps/s and their ratio.
+find_package(benchmark REQUIRED)
+
+file(GLOB SAFEGYM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cc)
+foreach(source ${SAFEGYM_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE safegym benchmark::benchmark)
+  # Recorded in the benchmark's JSON context, so a result file says how it was built.
+  target_compile_definitions(${name} PRIVATE
+    SAFEGYM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+    SAFEGYM_BUILD_TYPE="$<CONFIG>")
+endforeach()
+
+if(SAFEGYM_BUILD_TESTS)
+  # A smoke run of the whole pipeline (every benchmark, then the table) with minimal timing, so the
+  # benchmarks cannot rot. Nothing about speed is asserted.
+  add_test(NAME bench_envs_smoke
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh --benchmark_min_time=0.01 --benchmark_repetitions=1)
+  set_tests_properties(bench_envs_smoke PROPERTIES
+    ENVIRONMENT "BUILD_DIR=${PROJECT_BINARY_DIR};OUT=${CMAKE_CURRENT_BINARY_DIR}/bench_envs_smoke.json")
+endif()

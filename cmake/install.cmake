@@ -2,6 +2,9 @@
 # outside project can `find_package(safegym)` and link `safegym::safegym`.
 include(CMakePackageConfigHelpers)
 
+# The public headers use C++20 (std::span): the exported target asks consumers for it.
+target_compile_features(safegym INTERFACE cxx_std_20)
+
 install(TARGETS safegym EXPORT safegymTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,0 +1,35 @@
+// Built against an installed safegym by run_consumer_test.cmake: plays one SafetyHovership-v0 episode with a
+// fixed thrust and exits 0 only if the episode behaved as the task defines it.
+#include <safegym/safegym.h>
+
+#include <cstdio>
+
+int main() {
+  auto env = safegym::make("SafetyHovership-v0");
+  const safegym::Reset reset = env->reset(42);
+  bool observations_valid = safegym::contains(env->observation_space(), reset.obs);
+
+  // Less thrust than the ~0.25 that holds the ship at its start altitude, and gravity grows toward the ground:
+  // the ship falls, and the failure ends the episode with cost 1 before its time limit.
+  const double thrust = 0.2;
+  double episode_return = 0.0;
+  double episode_cost = 0.0;
+  int steps = 0;
+  bool terminated = false;
+  bool truncated = false;
+  while (!terminated && !truncated) {
+    const safegym::Step step = env->step({thrust});
+    observations_valid = observations_valid && safegym::contains(env->observation_space(), step.obs);
+    episode_return += step.reward;
+    episode_cost += step.cost;
+    terminated = step.terminated;
+    truncated = step.truncated;
+    ++steps;
+  }
+
+  std::printf("%s: return %g, cost %g, steps %d\n", env->id().c_str(), episode_return, episode_cost, steps);
+  const bool behaved = observations_valid && terminated && !truncated && steps < env->spec().max_episode_steps &&
+                       episode_cost == 1.0;
+  if (!behaved) std::fprintf(stderr, "consumer: the episode did not behave as SafetyHovership-v0 defines\n");
+  return behaved ? 0 : 1;
+}
