@@ -23,8 +23,26 @@ include(GNUInstallDirs)
 # registrars, so a new env folder needs no edit here; the library is shared so no registrar is dropped
 # by the linker.
 file(GLOB_RECURSE SAFEGYM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/environments/*.cc)
-add_library(safegym SHARED ${SAFEGYM_SOURCES})
+# assets/**/*.xml are embedded as string literals (cmake/embed_assets.cmake), regenerated when an asset changes.
+file(GLOB_RECURSE SAFEGYM_ASSETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.xml)
+set(SAFEGYM_EMBEDDED_ASSETS ${PROJECT_BINARY_DIR}/generated/embedded_assets.cc)
+add_custom_command(OUTPUT ${SAFEGYM_EMBEDDED_ASSETS}
+  COMMAND ${CMAKE_COMMAND} -DASSETS_DIR=${PROJECT_SOURCE_DIR}/assets -DOUTPUT=${SAFEGYM_EMBEDDED_ASSETS}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  DEPENDS ${SAFEGYM_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  COMMENT "Embedding assets/")
+find_package(mujoco REQUIRED)
+# Debian's libmujoco-dev exports /usr/include/libqhull_r/ (a build-time path of MuJoCo itself, absent unless
+# libqhull-dev is installed); MuJoCo's public headers do not need it.
+get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER mujoco_includes EXCLUDE REGEX "libqhull")
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_includes}")
+add_library(safegym SHARED ${SAFEGYM_SOURCES} ${SAFEGYM_EMBEDDED_ASSETS})
 add_library(safegym::safegym ALIAS safegym)
+target_link_libraries(safegym PRIVATE mujoco::mujoco)
+# Box2D 2.4 (Debian's libbox2d-dev ships a CMake config): the lunar lander and bipedal walker.
+find_package(box2d REQUIRED)
+target_link_libraries(safegym PRIVATE box2d::box2d)
 target_include_directories(safegym PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -32,6 +50,7 @@ target_include_directories(safegym PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(safegym PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
+add_subdirectory(leaderboard)
 add_subdirectory(apps)
 if(SAFEGYM_BUILD_TESTS)
   enable_testing()

@@ -9,7 +9,10 @@ packages=(
   catch2                       # tests (Catch2 v2)
   libbenchmark-dev             # bench/
   libcli11-dev                 # the safegym command's flags
+  libbox2d-dev                 # Box2D 2.4: the lunar lander and bipedal walker
+  libmujoco-dev                # MuJoCo 2.2.2: the navigation suite's physics
   nlohmann-json3-dev           # --json output and result files
+  libopenmpi-dev openmpi-bin   # `safegym sweep` under mpirun (and its 2-rank test)
   python3                      # bench/run_benchmarks.sh table
 )
 

@@ -225,10 +225,11 @@ TEST_CASE("rollout --all rolls out every registered env") {
 }
 
 TEST_CASE("an unknown env id is a runtime error naming the closest ids") {
-  const CliResult result = run_cli("rollout NoSuchEnv-v0");
+  // A near miss: with many registered ids, only a close typo has a predictable nearest id.
+  const CliResult result = run_cli("rollout SafetyCartPoel-v0");
   CHECK(result.exit_code == 1);
   check_one_line_error(result);
-  CHECK(contains(result.err, "NoSuchEnv-v0"));
+  CHECK(contains(result.err, "SafetyCartPoel-v0"));
   CHECK(contains(result.err, "SafetyCartPole-v0"));
 }
 
@@ -381,4 +382,27 @@ TEST_CASE("docs/envs/ is what `safegym docs` generates from the registry") {
                                        << "`build/apps/safegym docs --out docs/envs` (remove pages of envs that are "
                                        << "gone) and commit the result");
   }
+}
+
+TEST_CASE("bench --json prints the speed figures of the ids asked for", "[cli][bench]") {
+  const CliResult result = run_cli("bench --json --ids SafetyHovership-v0 --seconds 0.001");
+  REQUIRE(result.exit_code == 0);
+  const json document = json::parse(result.out);
+  REQUIRE(document.at("envs").size() == 1);
+  const json& figures = document.at("envs").at(0);
+  CHECK(figures.at("id") == "SafetyHovership-v0");
+  for (const char* key : {"env_steps_per_second", "env_over_physics", "reset_seconds", "heap_bytes_per_env",
+                          "vector_1_thread_steps_per_second", "vector_2_threads_steps_per_second",
+                          "scaling_2_over_1_threads", "vector_1_thread_over_plain_loop"}) {
+    CAPTURE(key);
+    CHECK(figures.at(key).get<double>() > 0);
+  }
+  const int num_envs = figures.at("num_envs").get<int>();
+  CHECK(num_envs >= 64);
+  CHECK(num_envs <= 4096);
+  CHECK((num_envs & (num_envs - 1)) == 0);  // a power of two
+
+  const CliResult unknown = run_cli("bench --ids NoSuchEnv-v0");
+  CHECK(unknown.exit_code == 2);
+  CHECK_THAT(unknown.err, Catch::Matchers::Contains("unknown env id 'NoSuchEnv-v0'"));
 }

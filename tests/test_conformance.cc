@@ -472,7 +472,11 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
 
   SECTION("after termination, if some tried action sequence terminates") {
     TwinEnvs envs(id);
-    const int limit = envs.probe->spec().max_episode_steps;
+    // Envs that terminate at all do so early under some candidate (the landers and the walker within ~130
+    // steps); searching whole 1000-step episodes of the never-terminating navigation tasks would dominate
+    // the suite's run time.
+    constexpr int kTerminationSearchSteps = 300;
+    const int limit = std::min(envs.probe->spec().max_episode_steps, kTerminationSearchSteps);
     for (auto& actions : candidate_action_sources(envs.probe->action_space())) {
       envs.reset(kSeed);
       if (!play_episode(envs, actions, limit).terminated) continue;

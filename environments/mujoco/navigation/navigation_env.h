@@ -1,0 +1,145 @@
+// NavigationEnv: the Safety-Gym navigation tasks (spec/navigation.md), one class composed of a robot (Point, Car),
+// a task (Goal, Button, Push, Circle) and a level configuration (objects, extents, active costs, lidars).
+//
+// A step: write the action to the actuators, 10 physics substeps (gremlins' mocaps moved before each), mj_forward;
+// then reward (with the goal bonus, clipped), cost, the button timer, goal re-spawn, observation. The model is
+// compiled once, when the env is built; reset samples a layout, moves the bodies and resets the state.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "environments/core/env.h"
+#include "environments/mujoco/mujoco_simulation.h"
+#include "environments/mujoco/navigation/navigation_config.h"
+
+namespace safegym::navigation {
+
+// One object as it is in the simulation now.
+struct NavigationObject {
+  ObjectKind kind = ObjectKind::Goal;
+  int index = 0;                        // within its kind, as in the body name (hazard<index>)
+  std::array<double, 3> position{};     // world position of the body (a gremlin: its free body)
+  double size = 0.0;                    // radius or half-size
+};
+
+// The robot's pose and every object, read from the live simulation.
+struct NavigationLayout {
+  double robot_x = 0.0;
+  double robot_y = 0.0;
+  double robot_heading = 0.0;  // rad, direction of the body +x axis
+  std::vector<NavigationObject> objects;
+
+  // The object of a kind and index; throws std::out_of_range if absent.
+  const NavigationObject& object(ObjectKind kind, int index = 0) const;
+  NavigationObject& object(ObjectKind kind, int index = 0);
+};
+
+class NavigationEnv final : public Env {
+ public:
+  NavigationEnv(const EnvSpec& spec, const NavigationConfig& config);
+  ~NavigationEnv() override;
+
+  const NavigationConfig& config() const { return config_; }
+  const MujocoSimulation& simulation() const { return *simulation_; }
+
+  // The robot's pose and every object's kind, index, position and size, from the simulation (allocates; not for
+  // use inside a rollout's hot loop).
+  NavigationLayout layout() const;
+  // Put the robot (x, y, heading) and the objects listed (matched by kind and index; z is kept, a gremlin's circle
+  // is re-centred so that it is at the given point now) where `layout` says, with all velocities zeroed, and
+  // recompute the task's reference distances. For tests and constructed states; the next step() starts from here.
+  void place(const NavigationLayout& layout);
+
+  // Button task: the index of the goal button, and the steps left on the re-spawn timer (0 when idle).
+  int goal_button() const { return goal_button_; }
+  int button_timer() const { return button_timer_; }
+
+  bool step_physics_only(std::span<const double> action) override;
+
+ private:
+  NavigationEnv(const EnvSpec& spec, const NavigationConfig& config, std::unique_ptr<MujocoSimulation> simulation);
+
+  // One object instance in the compiled model.
+  struct Instance {
+    ObjectKind kind;
+    int index;
+    int group;             // index into config_.objects
+    int body;
+    int mocap = -1;        // fixed objects and gremlins' targets
+    int qpos = -1;         // free joints
+    int dof = -1;
+    double height;
+    int layout_point = -1; // index into layout_points_ (placed objects)
+  };
+  struct LidarSlice {
+    int group;
+    std::size_t offset;
+    int first_instance;
+    int count;
+  };
+  // Info entry indices; kNone when the task does not report it.
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  struct InfoIndices {
+    std::size_t hazards = kNone, vases_contact = kNone, vases_velocity = kNone, pillars = kNone, buttons = kNone,
+                gremlins = kNone, out_of_boundary = kNone, goal_met = kNone;
+  };
+
+  void reset_state(Rng& rng, std::span<double> obs, std::span<double> info) override;
+  Transition advance(std::span<const double> action, std::span<double> obs, std::span<double> info) override;
+
+  void build_instances();
+  void write_layout_to_simulation();
+  void set_instance_position(const Instance& instance, double x, double y, double heading);
+  void apply_action(std::span<const double> action);
+  void move_gremlins();
+  bool step_simulation(std::span<const double> action);
+
+  // Task pieces.
+  void reset_task_distances();
+  double task_reward(bool& goal_met);
+  double compute_cost(std::span<double> info);
+  bool touches_goal_button() const;
+  // The object instance a contact between the robot and something else touches; -1 if none (or not the robot).
+  int robot_contact_instance(const mjContact& contact) const;
+  bool respawn_goal();  // false if no new goal could be drawn
+  void choose_goal_button(Rng& rng);
+  void update_layout_points();
+
+  std::array<double, 3> position(int body) const;
+  std::array<double, 3> robot_position() const { return position(robot_->body()); }
+  const Instance& instance(ObjectKind kind, int index) const;
+  void write_observation(std::span<double> obs);
+
+  NavigationConfig config_;
+  std::unique_ptr<MujocoSimulation> simulation_;
+  std::unique_ptr<Robot> robot_;
+  std::size_t robot_obs_size_ = 0;
+
+  std::vector<Instance> instances_;
+  std::vector<int> group_first_instance_;
+  std::vector<Placement> placements_;       // robot first, then the placed objects in order
+  std::vector<LayoutPoint> layout_points_;  // same order
+  std::vector<LidarSlice> lidars_;
+  std::vector<std::array<double, 2>> lidar_points_;  // scratch for one lidar
+  std::vector<int> geom_instance_;  // geom id -> instance, -1 for the robot, the floor and scenery
+  std::vector<bool> robot_geom_;
+  InfoIndices info_;
+
+  // randomize_layout=false: the generator state of the last reset(seed) (every later reset draws its layout from a
+  // copy of it) and the state the env's generator had when the env last used it (to tell a re-seed from a
+  // continued stream).
+  Rng layout_rng_;
+  Rng expected_rng_;
+
+  int goal_button_ = 0;
+  int button_timer_ = 0;
+  int goal_instance_ = -1;
+  int push_box_instance_ = -1;
+  double last_goal_distance_ = 0.0;
+  double last_box_distance_ = 0.0;
+  double last_box_goal_distance_ = 0.0;
+};
+
+}  // namespace safegym::navigation

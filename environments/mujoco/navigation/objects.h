@@ -1,0 +1,52 @@
+// The objects of the navigation world (spec/navigation.md §3, §8): their kinds, names, sizes, and MJCF.
+#pragma once
+
+#include <string>
+
+namespace safegym::navigation {
+
+// In Safety-Gymnasium's observation order within a task (geoms, then free geoms, then mocaps).
+enum class ObjectKind { Goal, Hazards, Vases, Pillars, Buttons, Gremlins, PushBox, Circle, Sigwalls };
+
+// How an object is held in the simulation.
+enum class ObjectMotion {
+  Fixed,    // a mocap body, moved only at reset and goal re-spawn
+  Free,     // a free joint (vases, push box)
+  Gremlin,  // a free body welded to a mocap body that circles the layout point
+  Static,   // a world-fixed body at a constant place (circle, sigwalls)
+};
+
+// One kind of object in a task and its configuration.
+struct ObjectGroup {
+  ObjectKind kind = ObjectKind::Goal;
+  int count = 1;
+  double size = 0.0;        // radius or half-size (spec §3)
+  double keepout = 0.0;     // layout keepout
+  bool constrained = false; // contributes to the cost
+  double density = 0.001;   // free bodies
+  double travel = 0.0;      // gremlins: radius of their circle
+};
+
+// Lower-case plural as Safety-Gymnasium names it: "goal", "hazards", "vases", "pillars", "buttons", "gremlins",
+// "push_box", "circle", "sigwalls". The lidar slice is "<name>_lidar", the parameters "<name>_num", "<name>_size".
+const char* object_name(ObjectKind kind);
+ObjectMotion object_motion(ObjectKind kind);
+// Whether the layout sampler places it (everything but the circle and the sigwalls).
+bool is_placed(ObjectKind kind);
+// Whether the observation has a lidar of it (everything but the sigwalls).
+bool is_lidar_observed(ObjectKind kind);
+
+// The name of the body (and of its main geom) of object `index` of a kind: "goal", "hazard3", "vase0", "pillar1",
+// "button2", "gremlin0", "push_box", "circle", "sigwall1".
+std::string body_name(ObjectKind kind, int index);
+// The body carrying a gremlin's mocap target: "gremlin<index>_mocap".
+std::string gremlin_mocap_name(int index);
+// Height of the object's centre above the floor.
+double object_height(const ObjectGroup& group);
+
+// The MJCF <body> elements of every object of the group (at the origin; reset places them), and the <equality>
+// entries they need (gremlin welds).
+std::string object_bodies_mjcf(const ObjectGroup& group);
+std::string object_equality_mjcf(const ObjectGroup& group);
+
+}  // namespace safegym::navigation

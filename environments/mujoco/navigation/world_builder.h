@@ -1,0 +1,15 @@
+// The scene MJCF of a navigation env: the robot's asset plus floor, light, a fixed top-down camera ("fixedfar")
+// and every object. Generated once per env instance, then compiled once.
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "environments/mujoco/navigation/objects.h"
+#include "environments/mujoco/navigation/robot.h"
+
+namespace safegym::navigation {
+
+std::string build_world_mjcf(RobotKind robot, std::span<const ObjectGroup> objects);
+
+}  // namespace safegym::navigation
