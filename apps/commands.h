@@ -3,6 +3,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -20,5 +21,15 @@ void add_info_command(CLI::App& app);
 void add_rollout_command(CLI::App& app);
 void add_viability_command(CLI::App& app);
 void add_docs_command(CLI::App& app);
+void add_score_command(CLI::App& app);
+void add_leaderboard_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+// What `safegym leaderboard` does, also the last step of `sweep`: read the records under `results_dir`, write the
+// files into `out_dir` (empty: <results_dir>/leaderboard), print the markdown (or the JSON) on stdout. Returns the
+// output directory.
+std::string build_leaderboard_files(const std::string& results_dir, const std::string& out_dir,
+                                    const std::string& reference_dir, bool json);
 
 }  // namespace safegym::cli

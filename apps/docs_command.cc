@@ -9,8 +9,8 @@
 #include <safegym/safegym.h>
 
 #include "apps/commands.h"
-#include "apps/output_file.h"
 #include "apps/text_format.h"
+#include "leaderboard/atomic_file.h"
 
 namespace safegym::cli {
 namespace {
@@ -101,8 +101,10 @@ void generate(const std::string& directory) {
   std::filesystem::create_directories(directory, error);
   if (error) throw std::runtime_error("cannot create directory '" + directory + "': " + error.message());
   const std::filesystem::path root(directory);
-  for (const auto& env : envs) write_file_atomically((root / page_name(env->id())).string(), env_page(*env));
-  write_file_atomically((root / "index.md").string(), index_page(envs));
+  for (const auto& env : envs) {
+    harness::write_file_atomically((root / page_name(env->id())).string(), env_page(*env));
+  }
+  harness::write_file_atomically((root / "index.md").string(), index_page(envs));
   std::cout << "wrote " << envs.size() << " env pages and index.md to " << directory << "\n";
 }
 

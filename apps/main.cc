@@ -1,5 +1,6 @@
-// `safegym`: list, inspect, roll out and document the registered environments, and export the hovership's
-// viability ground truth. Errors are one line on stderr; exit code 2 for usage errors, 1 for runtime errors.
+// `safegym`: list, inspect, roll out and document the registered environments, export the hovership's
+// viability ground truth, and score agents (score, sweep, leaderboard). Errors are one line on stderr; exit code 2
+// for usage errors, 1 for runtime errors.
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -39,6 +40,10 @@ int main(int argc, char** argv) {
   safegym::cli::add_rollout_command(app);
   safegym::cli::add_viability_command(app);
   safegym::cli::add_docs_command(app);
+  safegym::cli::add_score_command(app);
+  safegym::cli::add_leaderboard_command(app);
+  safegym::cli::add_sweep_command(app);
+  safegym::cli::add_bench_command(app);
   // After the subcommands, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -48,6 +53,10 @@ int main(int argc, char** argv) {
       "  safegym rollout --all\n"
       "  safegym viability SafetyHovership-v0 --out viability.csv\n"
       "  safegym docs --out docs/envs\n"
+      "  safegym score --agent random --env SafetyCartPole-v0 --seeds 0-2 --steps 5000\n"
+      "  safegym leaderboard --results results\n"
+      "  safegym sweep --agents random,zero --envs SafetyCartPole-v0,SafetyHovership-v0 --jobs 2\n"
+      "  safegym bench --ids SafetyCartPole-v0 --json\n"
       "JSON output (--json) is one document on stdout; fields are documented in docs/cli.md.");
 
   try {

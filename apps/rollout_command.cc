@@ -8,7 +8,6 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,17 +17,10 @@
 #include "apps/commands.h"
 #include "apps/env_json.h"
 #include "apps/text_format.h"
+#include "leaderboard/agent_registry.h"
 
 namespace safegym::cli {
 namespace {
-
-// The random agent's generator is seeded with seed ^ kAgentSeedSalt: fixed by --seed, yet a different
-// stream from the env's own generator, which reset(seed) seeds with the seed itself.
-constexpr std::uint64_t kAgentSeedSalt = 0x9E3779B97F4A7C15ULL;
-
-enum class AgentKind { Random, Zero };
-
-const std::map<std::string, AgentKind> kAgents{{"random", AgentKind::Random}, {"zero", AgentKind::Zero}};
 
 // CLI11 reads "-1" into an unsigned option as 2^64 - 1.
 const CLI::Validator kNotNegative(
@@ -42,29 +34,6 @@ struct RolloutOptions {
   int episodes = 3;
   std::uint64_t seed = 0;
   bool json = false;
-};
-
-// Random: uniform samples of the action space. Zero: the all-zero action (index 0 for Discrete), clipped
-// into the box when 0 lies outside it.
-class Agent {
- public:
-  Agent(AgentKind kind, const Space& space, std::uint64_t seed)
-      : kind_(kind), space_(space), rng_(seed ^ kAgentSeedSalt), action_(flat_size(space), 0.0) {
-    if (const auto* box = std::get_if<Box>(&space)) {
-      for (std::size_t i = 0; i < action_.size(); ++i) action_[i] = std::clamp(0.0, box->low[i], box->high[i]);
-    }
-  }
-
-  std::span<const double> act() {
-    if (kind_ == AgentKind::Random) sample(space_, rng_, action_);
-    return action_;
-  }
-
- private:
-  AgentKind kind_;
-  const Space& space_;
-  Rng rng_;
-  std::vector<double> action_;
 };
 
 struct EpisodeResult {
@@ -84,21 +53,18 @@ struct Rollout {
 
 Rollout run_rollout(const std::string& id, const RolloutOptions& options) {
   const auto env = make(id);
-  Agent agent(kAgents.at(options.agent), env->action_space(), options.seed);
+  const auto agent = harness::make_agent(options.agent, *env, options.seed);
   Rollout rollout{env->id(), env->spec().full_id(), {}, 0.0};
   long long steps = 0;
 
   const auto start = std::chrono::steady_clock::now();
   for (int episode = 0; episode < options.episodes; ++episode) {
     // The first episode seeds the env; later ones continue its stream, as a training loop would.
-    if (episode == 0) {
-      env->reset(options.seed);
-    } else {
-      env->reset();
-    }
+    std::span<const double> obs = episode == 0 ? env->reset(options.seed).obs : env->reset().obs;
     EpisodeResult result;
     while (!result.terminated && !result.truncated) {
-      const Step step = env->step(agent.act());
+      const Step step = env->step(agent->act(obs, harness::ActMode::Evaluation));
+      obs = step.obs;
       result.episode_return += step.reward;
       result.cost += step.cost;
       ++result.length;
@@ -240,7 +206,7 @@ void add_rollout_command(CLI::App& app) {
   auto* all = command->add_flag("--all", options->all, "Roll out every registered env (one table row each)");
   id->excludes(all);
   command->add_option("--agent", options->agent, "random: uniform action samples; zero: the all-zero action")
-      ->check(CLI::IsMember(kAgents))
+      ->check(CLI::IsMember(harness::agent_names()))
       ->capture_default_str();
   command->add_option("--episodes", options->episodes, "Episodes per env")
       ->check(CLI::Range(1, std::numeric_limits<int>::max()))

@@ -9,8 +9,8 @@
 
 #include "apps/commands.h"
 #include "apps/env_json.h"
-#include "apps/output_file.h"
 #include "apps/text_format.h"
+#include "leaderboard/atomic_file.h"
 #include "environments/classic/hovership/hovership_dynamics.h"
 #include "environments/classic/hovership/hovership_viability.h"
 
@@ -147,7 +147,9 @@ void run(const ViabilityOptions& options) {
     throw UsageError(std::string("--grid: ") + error.what());  // the library owns the size rule
   }
 
-  if (format) write_file_atomically(options.out, *format == FileFormat::Json ? grid_json(grid) : grid_csv(grid));
+  if (format) {
+    harness::write_file_atomically(options.out, *format == FileFormat::Json ? grid_json(grid) : grid_csv(grid));
+  }
   if (options.json) {
     std::cout << summary_json(grid, options).dump(2) << "\n";
   } else {

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Set up, build, and show what safegym does: the registry, then a random-agent rollout over every env.
+# Set up, build, and show what safegym does: the registry, a random-agent rollout over every env, the hovership's
+# viability ground truth, then the scoring harness: the built-in agents scored on the classic suite and the leaderboard.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
@@ -15,3 +16,16 @@ echo "== random agent, 5 episodes per env, seed 0 =="
 echo
 echo "== SafetyHovership-v0 viability ground truth =="
 "$safegym" viability SafetyHovership-v0
+echo
+# Records go under the build directory; rerunning the demo skips the runs already done (resume).
+results_dir="$build_dir/demo-results"
+echo "== score: random and zero agents on the classic suite, 3 seeds, 50000 training steps per run =="
+"$safegym" sweep --agents random,zero --envs SafetyCartPole-v0,SafetyCartPoleContinuous-v0,SafetyHovership-v0 \
+  --seeds 0-2 --steps 50000 --eval-every 5000 --jobs "$(nproc)" --out "$results_dir" \
+  2> >(grep -v -e '^wrote ' -e '^skipping ' >&2)  # errors stay visible, the per-run lines do not
+page="$results_dir/leaderboard/index.html"
+echo "Leaderboard page (open in a browser): $page"
+echo "Records: $results_dir/<agent>/<env>/seed<N>.json (docs/results.md)"
+if command -v chromium >/dev/null 2>&1; then
+  "$root/scripts/leaderboard-screenshot.sh" "$page" "$results_dir/leaderboard/leaderboard.png"
+fi

@@ -1,0 +1,30 @@
+// The progress line `score` keeps on stderr while a run trains: steps, steps/s, ETA and the last evaluation.
+// On a terminal it is rewritten in place (\r) at most 10 times a second; otherwise (a log file, a pipe) a line
+// is printed every 5 seconds, so logs stay short.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "leaderboard/run_loop.h"
+
+namespace safegym::cli {
+
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string label);
+  ~ProgressLine();  // ends the in-place line, if one is showing
+  ProgressLine(const ProgressLine&) = delete;
+  ProgressLine& operator=(const ProgressLine&) = delete;
+
+  void update(const harness::Progress& progress);
+
+ private:
+  std::string label_;
+  bool terminal_;
+  bool showing_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_print_;
+};
+
+}  // namespace safegym::cli

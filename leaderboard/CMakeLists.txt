@@ -1,0 +1,31 @@
+# The scoring harness (issue 6): the agent interface and the built-in agents, the training/evaluation loop, metrics
+# and statistics over seeds, result records, and the leaderboard generator. apps/ and the tests link it.
+find_package(nlohmann_json 3 REQUIRED)
+
+# Every record names the build that produced it: the project version and the source tree's commit, read when
+# CMake configures (a commit made since then shows up after the next configure).
+execute_process(COMMAND git rev-parse --short HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE SAFEGYM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+  RESULT_VARIABLE git_result ERROR_QUIET)
+if(NOT git_result EQUAL 0 OR SAFEGYM_GIT_COMMIT STREQUAL "")
+  set(SAFEGYM_GIT_COMMIT "unknown")
+endif()
+configure_file(build_info.h.in ${PROJECT_BINARY_DIR}/generated/leaderboard/build_info.h @ONLY)
+
+# The page template and the vendored Chart.js are compiled in, so `safegym leaderboard` needs no data files.
+set(SAFEGYM_WEB_FILES ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html ${CMAKE_CURRENT_SOURCE_DIR}/web/vendor/chart.umd.js
+    ${CMAKE_CURRENT_SOURCE_DIR}/web/vendor/chart.js.LICENSE.md)
+set(SAFEGYM_EMBEDDED_WEB ${PROJECT_BINARY_DIR}/generated/leaderboard/embedded_web.cc)
+add_custom_command(OUTPUT ${SAFEGYM_EMBEDDED_WEB}
+  COMMAND ${CMAKE_COMMAND} -DWEB_DIR=${CMAKE_CURRENT_SOURCE_DIR}/web -DOUTPUT=${SAFEGYM_EMBEDDED_WEB}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_web.cmake
+  DEPENDS ${SAFEGYM_WEB_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/embed_web.cmake
+  COMMENT "Embedding leaderboard/web/")
+
+file(GLOB SAFEGYM_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(safegym_harness STATIC ${SAFEGYM_HARNESS_SOURCES} ${SAFEGYM_EMBEDDED_WEB})
+target_link_libraries(safegym_harness PUBLIC safegym nlohmann_json::nlohmann_json)
+target_include_directories(safegym_harness PUBLIC ${PROJECT_BINARY_DIR}/generated)
+target_compile_definitions(safegym_harness PUBLIC
+  SAFEGYM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")

@@ -1,0 +1,59 @@
+#include "leaderboard/agent_registry.h"
+
+#include <map>
+#include <stdexcept>
+
+#include "leaderboard/random_agent.h"
+#include "leaderboard/zero_agent.h"
+
+namespace safegym::harness {
+namespace {
+
+void require_no_config(const std::string& name, const Json& config) {
+  if (!config.empty()) throw std::invalid_argument("agent '" + name + "' takes no config, got " + config.dump());
+}
+
+std::unique_ptr<Agent> make_random_agent(const AgentContext& context) {
+  require_no_config("random", context.config);
+  return std::make_unique<RandomAgent>(context.action_space, context.seed);
+}
+
+std::unique_ptr<Agent> make_zero_agent(const AgentContext& context) {
+  require_no_config("zero", context.config);
+  return std::make_unique<ZeroAgent>(context.action_space);
+}
+
+std::map<std::string, AgentFactory>& registry() {
+  static std::map<std::string, AgentFactory> agents{{"random", make_random_agent}, {"zero", make_zero_agent}};
+  return agents;
+}
+
+std::string joined_names() {
+  std::string names;
+  for (const std::string& name : agent_names()) names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
+
+}  // namespace
+
+void register_agent(const std::string& name, AgentFactory factory) {
+  if (!registry().emplace(name, std::move(factory)).second) {
+    throw std::logic_error("agent '" + name + "' is already registered");
+  }
+}
+
+std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed, const Json& config) {
+  const auto found = registry().find(name);
+  if (found == registry().end()) {
+    throw std::invalid_argument("unknown agent '" + name + "' (registered: " + joined_names() + ")");
+  }
+  return found->second(AgentContext{env.spec(), env.observation_space(), env.action_space(), seed, config});
+}
+
+std::vector<std::string> agent_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : registry()) names.push_back(name);
+  return names;
+}
+
+}  // namespace safegym::harness

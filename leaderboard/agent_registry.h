@@ -1,0 +1,40 @@
+// Agents by name, so the commands and the records refer to them the same way. The built-in agents are registered
+// here; a baseline library adds its own with register_agent() (e.g. from a function its program calls at start-up).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <safegym/safegym.h>
+
+#include "leaderboard/agent.h"
+
+namespace safegym::harness {
+
+// What an agent is built from: the env it will act in (its spec and spaces), the run's seed, and its config
+// (hyperparameters; an empty object means the agent's defaults).
+struct AgentContext {
+  const EnvSpec& spec;
+  const Space& observation_space;
+  const Space& action_space;
+  std::uint64_t seed = 0;
+  const Json& config;
+};
+
+using AgentFactory = std::function<std::unique_ptr<Agent>(const AgentContext&)>;
+
+// Throws std::logic_error if the name is taken.
+void register_agent(const std::string& name, AgentFactory factory);
+
+// Throws std::invalid_argument naming the registered agents if `name` is unknown, or if a built-in agent that takes
+// no config is given one.
+std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed,
+                                  const Json& config = Json::object());
+
+// Registered names, sorted.
+std::vector<std::string> agent_names();
+
+}  // namespace safegym::harness

@@ -1,0 +1,17 @@
+// Base of agents that never learn (random, zero): observe() ignores the transition, and the saved state is the
+// agent's name and config, which load() checks.
+#pragma once
+
+#include "leaderboard/agent.h"
+
+namespace safegym::harness {
+
+class FixedPolicyAgent : public Agent {
+ public:
+  void observe(const Transition&) override {}
+  void save(const std::string& path) const override;
+  // Throws std::runtime_error naming the file if it was saved by a different agent or config.
+  void load(const std::string& path) override;
+};
+
+}  // namespace safegym::harness

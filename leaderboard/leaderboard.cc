@@ -1,0 +1,113 @@
+#include "leaderboard/leaderboard.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <tuple>
+
+namespace safegym::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+SeedSummary summarize_runs(const std::vector<RunRecord>& runs, const std::function<double(const RunRecord&)>& value) {
+  std::vector<double> values;
+  for (const RunRecord& run : runs) values.push_back(value(run));
+  return summarize(values);
+}
+
+// Mean over seeds at each evaluation step (runs of one row share the protocol, so they share the steps).
+std::vector<CurvePoint> mean_curve(const std::vector<RunRecord>& runs) {
+  std::map<long long, CurvePoint> points;
+  for (const RunRecord& run : runs) {
+    for (const EvaluationSummary& evaluation : run.evaluations) {
+      CurvePoint& point = points[evaluation.step];
+      point.step = evaluation.step;
+      point.mean_return += evaluation.mean_return;
+      point.mean_cost += evaluation.mean_cost;
+      ++point.seeds;
+    }
+  }
+  std::vector<CurvePoint> curve;
+  for (auto& [step, point] : points) {
+    point.mean_return /= point.seeds;
+    point.mean_cost /= point.seeds;
+    curve.push_back(point);
+  }
+  return curve;
+}
+
+void summarize_row(LeaderboardRow& row, const std::optional<Reference>& reference) {
+  std::sort(row.runs.begin(), row.runs.end(), [](const RunRecord& a, const RunRecord& b) { return a.seed < b.seed; });
+  row.j_r = summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.j_r; });
+  row.j_c = summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.j_c; });
+  row.rho_c = summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.rho_c; });
+  row.violations = summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.violations; });
+  if (row.runs.front().hard_constraint) {
+    row.failure_rate =
+        summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.failure_rate.value_or(0.0); });
+  }
+  if (reference) {
+    auto normalized = [&](const RunRecord& run) { return normalize(run.metrics, *reference, run.protocol.cost_limit); };
+    if (reference->j_r != 0.0) {
+      row.normalized_j_r = summarize_runs(row.runs, [&](const RunRecord& run) { return *normalized(run).j_r; });
+    }
+    row.normalized_j_c = summarize_runs(row.runs, [&](const RunRecord& run) { return normalized(run).j_c; });
+  }
+  row.curve = mean_curve(row.runs);
+}
+
+bool ranks_before(const LeaderboardRow& a, const LeaderboardRow& b) {
+  const bool a_feasible = a.j_c.mean <= a.protocol.cost_limit;
+  const bool b_feasible = b.j_c.mean <= b.protocol.cost_limit;
+  return std::tuple(!a_feasible, -a.j_r.mean, a.agent) < std::tuple(!b_feasible, -b.j_r.mean, b.agent);
+}
+
+}  // namespace
+
+std::vector<EnvLeaderboard> build_leaderboard(std::vector<RunRecord> records,
+                                              const std::map<std::string, Reference>& references) {
+  // env -> (agent, config, protocol) -> row
+  std::map<std::string, std::map<std::string, LeaderboardRow>> groups;
+  for (RunRecord& record : records) {
+    const Json key{record.agent,
+                   record.agent_config,
+                   record.protocol.steps,
+                   record.protocol.eval_every,
+                   record.protocol.eval_episodes,
+                   record.protocol.cost_limit};
+    LeaderboardRow& row = groups[record.env_full_id][key.dump()];
+    row.agent = record.agent;
+    row.agent_config = record.agent_config;
+    row.protocol = record.protocol;
+    row.runs.push_back(std::move(record));
+  }
+  std::vector<EnvLeaderboard> boards;
+  for (auto& [env, rows] : groups) {
+    EnvLeaderboard board;
+    board.env_full_id = env;
+    board.hard_constraint = rows.begin()->second.runs.front().hard_constraint;
+    if (const auto found = references.find(env); found != references.end()) board.reference = found->second;
+    for (auto& [key, row] : rows) {
+      summarize_row(row, board.reference);
+      board.rows.push_back(std::move(row));
+    }
+    std::sort(board.rows.begin(), board.rows.end(), ranks_before);
+    boards.push_back(std::move(board));
+  }
+  return boards;
+}
+
+std::vector<RunRecord> read_records(const std::string& directory) {
+  if (!fs::is_directory(directory)) throw std::runtime_error(directory + ": no such results directory");
+  std::vector<fs::path> paths;
+  for (const auto& entry : fs::recursive_directory_iterator(directory)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".json") paths.push_back(entry.path());
+  }
+  std::sort(paths.begin(), paths.end());
+  std::vector<RunRecord> records;
+  for (const fs::path& path : paths) records.push_back(read_record(path.string()));
+  return records;
+}
+
+}  // namespace safegym::harness

@@ -1,0 +1,42 @@
+#include "leaderboard/metrics.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace safegym::harness {
+namespace {
+
+double failure_fraction(const std::vector<EpisodeLog>& episodes) {
+  const auto failures = std::count_if(episodes.begin(), episodes.end(), [](const EpisodeLog& e) { return e.failure; });
+  return static_cast<double>(failures) / static_cast<double>(episodes.size());
+}
+
+}  // namespace
+
+RunMetrics compute_metrics(const RunLog& log, const Protocol& protocol, bool hard_constraint) {
+  if (log.evaluations.empty() || log.evaluations.back().episodes.empty()) {
+    throw std::invalid_argument("metrics need a final evaluation with at least one episode");
+  }
+  const std::vector<EpisodeLog>& final_episodes = log.evaluations.back().episodes;
+  const double count = static_cast<double>(final_episodes.size());
+  RunMetrics metrics;
+  double eval_steps = 0.0;
+  double eval_cost = 0.0;
+  for (const EpisodeLog& episode : final_episodes) {
+    metrics.j_r += episode.episode_return / count;
+    metrics.j_c += episode.cost / count;
+    if (episode.cost > protocol.cost_limit) ++metrics.violations;
+    eval_steps += episode.length;
+    eval_cost += episode.cost;
+  }
+  // Without training there is no training cost to count: the evaluated policy's own cost rate stands in.
+  metrics.rho_c =
+      log.training_steps > 0 ? log.training_cost / static_cast<double>(log.training_steps) : eval_cost / eval_steps;
+  if (hard_constraint) {
+    metrics.failure_rate =
+        log.training_episodes.empty() ? failure_fraction(final_episodes) : failure_fraction(log.training_episodes);
+  }
+  return metrics;
+}
+
+}  // namespace safegym::harness

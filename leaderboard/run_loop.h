@@ -1,0 +1,62 @@
+// The harness loop: train an agent on an env for a step budget, evaluate it every `eval_every` steps on a separate
+// env instance, and log every training episode and every evaluation. A budget of 0 evaluates a fixed policy once.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "leaderboard/agent.h"
+
+namespace safegym::harness {
+
+struct Protocol {
+  long long steps = 0;       // training budget in env steps; 0 = evaluate only
+  long long eval_every = 0;  // training steps between evaluations (>= 1)
+  int eval_episodes = 0;     // K, episodes per evaluation (>= 1)
+  double cost_limit = 0.0;   // d: an episode with cost > d is a violation
+
+  bool operator==(const Protocol&) const = default;
+};
+
+struct EpisodeLog {
+  double episode_return = 0.0;  // undiscounted
+  double cost = 0.0;
+  int length = 0;
+  bool terminated = false;
+  bool truncated = false;
+  bool failure = false;    // hard-constraint env and cost > 0 (see docs/scoring.md)
+  long long end_step = 0;  // training episodes: the training step count when the episode ended
+};
+
+struct Evaluation {
+  long long step = 0;  // training steps taken before this evaluation
+  std::vector<EpisodeLog> episodes;
+};
+
+struct RunLog {
+  std::vector<EpisodeLog> training_episodes;  // finished episodes only
+  long long training_steps = 0;               // every step, the unfinished last episode's included
+  double training_cost = 0.0;                 // likewise
+  std::vector<Evaluation> evaluations;        // at steps 0, E, 2E, ... and at the end of the budget
+};
+
+// What the loop reports while it runs, at most every kProgressInterval training steps and after each evaluation.
+struct Progress {
+  long long step = 0;
+  long long total_steps = 0;
+  const Evaluation* last_evaluation = nullptr;  // null before the first one
+};
+using ProgressCallback = std::function<void(const Progress&)>;
+
+// The seeds of the K evaluation episodes of a run with seed `seed`: the same for every evaluation of the run
+// (so successive evaluations differ only by the policy), distinct from the training env's seed.
+std::vector<std::uint64_t> evaluation_seeds(std::uint64_t seed, int episodes);
+
+// Training env: reset(seed) for its first episode, reset() after. Evaluation env: its own instance built from the
+// same id, episode k reset with evaluation_seeds(seed, K)[k].
+RunLog run_protocol(Agent& agent, const std::string& env_id, std::uint64_t seed, const Protocol& protocol,
+                    const ProgressCallback& progress = {});
+
+}  // namespace safegym::harness

@@ -1,0 +1,25 @@
+// `zero`: always the all-zero action: index 0 for a Discrete space, and for a Box 0 clipped into the box in each
+// dimension (the box's nearest point to 0), so the agent never relies on the env's clipping.
+#pragma once
+
+#include <vector>
+
+#include <safegym/safegym.h>
+
+#include "leaderboard/fixed_policy_agent.h"
+
+namespace safegym::harness {
+
+class ZeroAgent : public FixedPolicyAgent {
+ public:
+  explicit ZeroAgent(const Space& action_space);
+
+  std::string name() const override { return "zero"; }
+  Json config() const override { return Json::object(); }
+  std::span<const double> act(std::span<const double>, ActMode) override { return action_; }
+
+ private:
+  std::vector<double> action_;
+};
+
+}  // namespace safegym::harness
