@@ -1,5 +1,5 @@
-# Google Benchmark programs: every bench/bench_*.cc is one executable. bench/run_benchmarks.sh runs
-# bench_envs and prints the table of env steps/s, raw-physics steps/s and their ratio.
+# Google Benchmark programs: every bench/bench_*.cc is one executable, measuring the shared workloads of
+# environments/core/workloads.h. bench/run_benchmarks.sh runs bench_envs and bench_vector and prints the tables.
 find_package(benchmark REQUIRED)
 
 file(GLOB SAFEGYM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cc)
@@ -14,7 +14,7 @@ foreach(source ${SAFEGYM_BENCH_SOURCES})
 endforeach()
 
 if(SAFEGYM_BUILD_TESTS)
-  # A smoke run of the whole pipeline (every benchmark, then the table) with minimal timing, so the
+  # A smoke run of the whole pipeline (every benchmark, then the tables) with minimal timing, so the
   # benchmarks cannot rot. Nothing about speed is asserted.
   add_test(NAME bench_envs_smoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh --benchmark_min_time=0.01 --benchmark_repetitions=1)

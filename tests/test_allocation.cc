@@ -132,3 +132,49 @@ TEST_CASE("step() and reset() allocate nothing in steady state", "[allocation]")
   CHECK(tally.step_allocations == 0);
   CHECK(tally.reset_allocations == 0);
 }
+
+TEST_CASE("VectorEnv step() and send()/recv() allocate nothing in steady state", "[allocation]") {
+  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const safegym::AutoresetMode mode = GENERATE(safegym::AutoresetMode::NextStep, safegym::AutoresetMode::SameStep);
+  CAPTURE(id, safegym::to_string(mode));
+  constexpr int kNumEnvs = 4;
+  const int limit = std::min(safegym::registered_spec(id).max_episode_steps, kEpisodeLimit);
+  safegym::VectorEnv envs(id, kNumEnvs,
+                          {.num_threads = 2, .seed = kSeed, .autoreset_mode = mode, .batch_size = kNumEnvs / 2,
+                           .params = {{"max_episode_steps", std::int64_t{limit}}}});
+  safegym::Rng action_rng(kSeed);
+  std::vector<double> actions(kNumEnvs * envs.act_dim());
+  auto sample_actions = [&] {
+    for (int i = 0; i < kNumEnvs; ++i) {
+      safegym::sample(envs.action_space(), action_rng,
+                      std::span(actions).subspan(i * envs.act_dim(), envs.act_dim()));
+    }
+  };
+  // Steps the batch, then runs one send/recv cycle; returns the allocations and counts the episode ends.
+  int episode_ends = 0;
+  auto play = [&](int steps) {
+    std::size_t allocations_seen = 0;
+    for (int t = 0; t < steps; ++t) {
+      sample_actions();
+      allocations_seen += count_allocations([&] {
+        const safegym::VectorStep batch = envs.step(actions);
+        for (int i = 0; i < kNumEnvs; ++i) episode_ends += batch.terminated[i] || batch.truncated[i];
+      });
+    }
+    const std::vector<int> ids = {0, 1, 2, 3};
+    allocations_seen += count_allocations([&] {
+      envs.send(actions, ids);
+      for (int b = 0; b < 2; ++b) envs.recv();
+    });
+    return allocations_seen;
+  };
+  // Two time limits of steps: every env's episodes end in the measured steps.
+  const int measured_steps = 2 * limit;
+  envs.reset();
+  play(kWarmUpSteps);
+  episode_ends = 0;
+  const std::size_t measured = play(measured_steps);
+  INFO(measured_steps << " steps, " << episode_ends << " episode ends");
+  REQUIRE(episode_ends > 0);
+  CHECK(measured == 0);
+}

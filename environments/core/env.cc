@@ -41,10 +41,23 @@ Env::Env(EnvSpec spec, Interface interface)
       rng_(entropy_seed()) {
   info_names_.push_back("physics_error");
   physics_error_index_ = info_names_.size() - 1;
-  obs_.assign(flat_size(observation_space_), 0.0);
-  info_.assign(info_names_.size(), 0.0);
+  own_obs_.assign(flat_size(observation_space_), 0.0);
+  own_info_.assign(info_names_.size(), 0.0);
+  obs_ = own_obs_;
+  info_ = own_info_;
   clipped_action_.assign(flat_size(action_space_), 0.0);
   check_layout(spec_.id, observation_layout_, obs_.size());
+}
+
+void Env::bind_output(std::span<double> obs, std::span<double> info) {
+  if (obs.size() != obs_.size() || info.size() != info_.size()) {
+    throw std::logic_error(spec_.id + ": bind_output needs " + std::to_string(obs_.size()) + " observation and " +
+                           std::to_string(info_.size()) + " info values");
+  }
+  std::copy(obs_.begin(), obs_.end(), obs.begin());
+  std::copy(info_.begin(), info_.end(), info.begin());
+  obs_ = obs;
+  info_ = info;
 }
 
 Reset Env::reset() { return start_episode(); }
@@ -74,8 +87,12 @@ Step Env::step(std::span<const double> action) {
                            (status_ == Status::Terminated ? "terminated" : "truncated") + " at step " +
                            std::to_string(elapsed_steps_) + "; call reset() first");
   }
-  const std::span<const double> applied = validated_action(action);
+  check_action(action);
+  return step_checked(action);
+}
 
+Step Env::step_checked(std::span<const double> action) {
+  const std::span<const double> applied = clipped(action);
   std::fill(info_.begin(), info_.end(), 0.0);
   Transition transition = advance(applied, obs_, info_);
   ++elapsed_steps_;
@@ -96,7 +113,7 @@ Step Env::step(std::span<const double> action) {
   return Step{obs_, transition.reward, transition.cost, transition.terminated, truncated, Info(info_names_, info_)};
 }
 
-std::span<const double> Env::validated_action(std::span<const double> action) {
+void Env::check_action(std::span<const double> action) const {
   const std::size_t expected = flat_size(action_space_);
   if (action.size() != expected) {
     throw std::invalid_argument(spec_.id + ": action has " + std::to_string(action.size()) + " values, expected " +
@@ -114,9 +131,13 @@ std::span<const double> Env::validated_action(std::span<const double> action) {
                                   " is not a valid index; expected an integer in 0.." +
                                   std::to_string(discrete->n - 1) + " (" + describe(action_space_) + ")");
     }
-    return action;
   }
-  const auto& box = std::get<Box>(action_space_);
+}
+
+std::span<const double> Env::clipped(std::span<const double> action) {
+  const auto* box_space = std::get_if<Box>(&action_space_);
+  if (!box_space) return action;
+  const Box& box = *box_space;
   bool inside = true;
   for (std::size_t i = 0; i < action.size(); ++i) inside = inside && action[i] >= box.low[i] && action[i] <= box.high[i];
   if (inside) return action;

@@ -19,6 +19,8 @@
 
 namespace safegym {
 
+class VectorEnv;
+
 // A named slice of the flat observation vector, e.g. {"accelerometer", 0, 3}.
 struct ObsSlice {
   std::string name;
@@ -78,6 +80,9 @@ class Env {
   Step step(std::span<const double> action);
   Step step(std::initializer_list<double> action) { return step(std::span<const double>(action.begin(), action.size())); }
 
+  // Throws exactly as step() would for a malformed action, without stepping (nothing changes).
+  void check_action(std::span<const double> action) const;
+
   // Benchmark hook: advance only the simulation the task runs in one env step (MuJoCo: substeps x mj_step
   // + mj_forward; analytic tasks: their integrator), with no validation, observation, reward or cost.
   // The benchmarks divide env.step time by this to measure the env's own overhead. Returns false when
@@ -114,11 +119,20 @@ class Env {
   std::size_t info_index(const std::string& name) const;
 
  private:
+  // VectorEnv binds each env's output to its rows of the batch buffers and steps actions it has checked.
+  friend class VectorEnv;
   enum class Status { NotStarted, Running, Terminated, Truncated };
 
+  // Write observations and info from now on into `obs` and `info` (flat_size(observation_space()) and
+  // info_names().size() doubles, owned by the caller and alive as long as the env), starting from the
+  // current values. The env's own buffers are the default.
+  void bind_output(std::span<double> obs, std::span<double> info);
+  // step() of an action that check_action() accepted; the episode must be running.
+  Step step_checked(std::span<const double> action);
+
   Reset start_episode();
-  // Throws if the action is malformed; otherwise returns it, clipped into `clipped_action_` if needed.
-  std::span<const double> validated_action(std::span<const double> action);
+  // The action step() applies: continuous actions clipped into `clipped_action_` if needed.
+  std::span<const double> clipped(std::span<const double> action);
   // Replace non-finite observation entries so a blown-up simulation never leaks NaN; true if any was.
   bool sanitize_observation();
 
@@ -129,8 +143,10 @@ class Env {
   std::vector<std::string> info_names_;
   std::size_t physics_error_index_;
 
-  std::vector<double> obs_;
-  std::vector<double> info_;
+  std::vector<double> own_obs_;
+  std::vector<double> own_info_;
+  std::span<double> obs_;   // where observations are written: own_obs_ or a bound slice
+  std::span<double> info_;  // where info scalars are written: own_info_ or a bound slice
   std::vector<double> clipped_action_;
   Rng rng_;
   Status status_ = Status::NotStarted;

@@ -12,3 +12,4 @@
 #include "environments/core/registry.h"
 #include "environments/core/rng.h"
 #include "environments/core/space.h"
+#include "environments/core/vector_env.h"
