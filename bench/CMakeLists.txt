@@ -14,10 +14,12 @@ foreach(source ${SAFEGYM_BENCH_SOURCES})
 endforeach()
 
 if(SAFEGYM_BUILD_TESTS)
-  # A smoke run of the whole pipeline (every benchmark, then the tables) with minimal timing, so the
-  # benchmarks cannot rot. Nothing about speed is asserted.
+  # A smoke run of the whole pipeline (benchmarks, then the tables) with minimal timing, so the benchmarks
+  # cannot rot. One env per family keeps it short (recording 4096 steps of every MuJoCo id took minutes).
+  # Nothing about speed is asserted.
   add_test(NAME bench_envs_smoke
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh --benchmark_min_time=0.01 --benchmark_repetitions=1)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_benchmarks.sh --benchmark_min_time=0.01 --benchmark_repetitions=1
+            "--benchmark_filter=/(SafetyCartPole-v0|SafetyHovership-v0|SafetyPointGoal1-v0|SafetyLunarLander-v0)")
   set_tests_properties(bench_envs_smoke PROPERTIES
     ENVIRONMENT "BUILD_DIR=${PROJECT_BINARY_DIR};OUT=${CMAKE_CURRENT_BINARY_DIR}/bench_envs_smoke.json")
 endif()
