@@ -1,4 +1,5 @@
-// Shared by the tests/test_harness_*.cc files: a scratch directory, running the `safegym` program, reading files.
+// Shared by the tests that run the `safegym` program (test_cli.cc, test_harness_*.cc): a scratch directory,
+// running the program with its output captured, reading and writing files.
 #pragma once
 
 #include <sys/wait.h>

@@ -1,11 +1,6 @@
 // The `safegym` program, run as a user runs it: output formats, determinism, exit codes and one-line errors,
 // the viability export, and the generated docs/envs/ pages being up to date.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,61 +11,21 @@
 #include <nlohmann/json.hpp>
 
 #include "environments/classic/hovership/hovership_dynamics.h"
+#include "harness_test_support.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A fresh directory under the system temp dir, removed with everything in it.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (fs::temp_directory_path() / "safegym_cli_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
-    path_ = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-
-  const fs::path& path() const { return path_; }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
-
-struct CliResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using safegym::harness_test::read_text;
+using safegym::harness_test::ScratchDir;
+using CliResult = safegym::harness_test::CommandResult;
 
 // Run `safegym <arguments>` through the shell (arguments are shell text, quote as needed).
 CliResult run_cli(const std::string& arguments) {
   const ScratchDir scratch;
-  const std::string err_path = scratch.file("stderr");
-  const std::string command = std::string("'") + SAFEGYM_CLI + "' " + arguments + " 2>'" + err_path + "'";
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  CliResult result;
-  char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) result.out.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.err = read_file(err_path);
-  return result;
+  return safegym::harness_test::run_safegym(arguments, scratch);
 }
 
 // The CLI's error contract: exactly one line on stderr, nothing on stdout.
@@ -272,7 +227,7 @@ TEST_CASE("viability --out FILE.csv writes one row per state-action pair") {
   REQUIRE(result.exit_code == 0);
   CHECK(contains(result.out, "0.85"));
 
-  std::istringstream csv(read_file(path));
+  std::istringstream csv(read_text(path));
   std::string line;
   std::getline(csv, line);
   CHECK(line == "state_index,action_index,state,action,next_state,failed,viable,q_measure,s_measure");
@@ -305,7 +260,7 @@ TEST_CASE("viability --out FILE.json writes the grid as arrays") {
   CHECK(summary.at("states") == 101);
   CHECK(summary.at("actions") == 41);
 
-  const json grid = json::parse(read_file(path));
+  const json grid = json::parse(read_text(path));
   REQUIRE(grid.at("states").size() == 101);
   REQUIRE(grid.at("actions").size() == 41);
   for (const char* matrix : {"viable", "failed", "q_measure", "next_state"}) {
@@ -365,7 +320,7 @@ TEST_CASE("docs/envs/ is what `safegym docs` generates from the registry") {
   std::vector<std::string> stale;
   for (const auto& entry : fs::directory_iterator(scratch.path())) {
     const fs::path committed_page = committed / entry.path().filename();
-    if (!fs::exists(committed_page) || read_file(committed_page) != read_file(entry.path())) {
+    if (!fs::exists(committed_page) || read_text(committed_page) != read_text(entry.path())) {
       stale.push_back(entry.path().filename().string());
     }
   }
