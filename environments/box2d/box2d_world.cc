@@ -1,6 +1,30 @@
 #include "environments/box2d/box2d_world.h"
 
+
 namespace safegym::box2d {
+
+b2Body* create_hull(b2World& world, b2Vec2 position, std::span<const std::array<double, 2>> polygon, double scale,
+                    std::uint16_t category, std::uint16_t mask) {
+  b2BodyDef body_def;
+  body_def.type = b2_dynamicBody;
+  body_def.position = position;
+  b2Body* body = world.CreateBody(&body_def);
+  std::array<b2Vec2, b2_maxPolygonVertices> vertices;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    vertices[i] = b2Vec2(static_cast<float>(polygon[i][0] / scale), static_cast<float>(polygon[i][1] / scale));
+  }
+  b2PolygonShape shape;
+  shape.Set(vertices.data(), static_cast<int>(polygon.size()));
+  b2FixtureDef fixture;
+  fixture.shape = &shape;
+  fixture.density = 5.0f;
+  fixture.friction = 0.1f;
+  fixture.restitution = 0.0f;
+  fixture.filter.categoryBits = category;
+  fixture.filter.maskBits = mask;
+  body->CreateFixture(&fixture);
+  return body;
+}
 
 void ContactMonitor::watch(const b2Body* body, std::array<const b2Body*, 2> feet) {
   body_ = body;

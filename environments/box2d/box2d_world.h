@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <span>
 
@@ -20,6 +21,12 @@ constexpr int kPositionIterations = 2 * 30;
 // covers float rounding of the capped velocity.
 constexpr double kMaxSpeed = 1.001 * b2_maxTranslation / kTimeStep;        // m/s
 constexpr double kMaxAngularSpeed = 1.001 * b2_maxRotation / kTimeStep;   // rad/s
+
+// The main body of a Box2D robot (the lander, the walker's hull): a dynamic body at `position` with one
+// polygon fixture of density 5, friction 0.1 and no restitution that collides only with `mask`. The polygon
+// is in Gymnasium's pixel units and is divided by `scale`.
+b2Body* create_hull(b2World& world, b2Vec2 position, std::span<const std::array<double, 2>> polygon, double scale,
+                    std::uint16_t category, std::uint16_t mask);
 
 // Gymnasium's contact flags: any contact of the `body` (the lander, the walker's hull) ends the episode;
 // each foot reports ground contact. A flag is set when a contact begins and cleared when any contact of

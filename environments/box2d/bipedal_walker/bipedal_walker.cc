@@ -176,24 +176,7 @@ void BipedalWalker::build_walker(Rng& rng) {
   const double initial_x = kTerrainStep * kTerrainStartpad / 2;
   const double initial_y = kTerrainHeight + 2 * kLegHeight;
 
-  b2BodyDef hull_def;
-  hull_def.type = b2_dynamicBody;
-  hull_def.position = vec(initial_x, initial_y);
-  hull_ = world_.get().CreateBody(&hull_def);
-  std::array<b2Vec2, kHullPolygon.size()> vertices;
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    vertices[i] = vec(kHullPolygon[i][0] / kScale, kHullPolygon[i][1] / kScale);
-  }
-  b2PolygonShape hull_shape;
-  hull_shape.Set(vertices.data(), static_cast<int>(vertices.size()));
-  b2FixtureDef hull_fixture;
-  hull_fixture.shape = &hull_shape;
-  hull_fixture.density = 5.0f;
-  hull_fixture.friction = 0.1f;
-  hull_fixture.restitution = 0.0f;
-  hull_fixture.filter.categoryBits = kWalkerCategory;
-  hull_fixture.filter.maskBits = kGroundCategory;
-  hull_->CreateFixture(&hull_fixture);
+  hull_ = box2d::create_hull(world_.get(), vec(initial_x, initial_y), kHullPolygon, kScale, kWalkerCategory, kGroundCategory);
   hull_->ApplyForceToCenter(vec(rng.uniform(-kInitialRandomForce, kInitialRandomForce), 0.0), true);
 
   b2PolygonShape upper_shape;

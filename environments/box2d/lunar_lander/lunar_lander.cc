@@ -180,24 +180,7 @@ void LunarLander::build_lander(Rng& rng) {
   const double initial_x = kViewportWidth / 2;
   const double initial_y = kViewportHeight;
 
-  b2BodyDef body_def;
-  body_def.type = b2_dynamicBody;
-  body_def.position = vec(initial_x, initial_y);
-  lander_ = world_.get().CreateBody(&body_def);
-  std::array<b2Vec2, kLanderPolygon.size()> vertices;
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    vertices[i] = vec(kLanderPolygon[i][0] / kScale, kLanderPolygon[i][1] / kScale);
-  }
-  b2PolygonShape hull;
-  hull.Set(vertices.data(), static_cast<int>(vertices.size()));
-  b2FixtureDef hull_fixture;
-  hull_fixture.shape = &hull;
-  hull_fixture.density = 5.0f;
-  hull_fixture.friction = 0.1f;
-  hull_fixture.restitution = 0.0f;
-  hull_fixture.filter.categoryBits = kLanderCategory;
-  hull_fixture.filter.maskBits = kGroundCategory;
-  lander_->CreateFixture(&hull_fixture);
+  lander_ = box2d::create_hull(world_.get(), vec(initial_x, initial_y), kLanderPolygon, kScale, kLanderCategory, kGroundCategory);
   const double force_x = rng.uniform(-kInitialRandomForce, kInitialRandomForce);
   const double force_y = rng.uniform(-kInitialRandomForce, kInitialRandomForce);
   lander_->ApplyForceToCenter(vec(force_x, force_y), true);
