@@ -176,7 +176,8 @@ void BipedalWalker::build_walker(Rng& rng) {
   const double initial_x = kTerrainStep * kTerrainStartpad / 2;
   const double initial_y = kTerrainHeight + 2 * kLegHeight;
 
-  hull_ = box2d::create_hull(world_.get(), vec(initial_x, initial_y), kHullPolygon, kScale, kWalkerCategory, kGroundCategory);
+  hull_ = box2d::create_hull(world_.get(), vec(initial_x, initial_y), kHullPolygon, kScale, kWalkerCategory,
+                             kGroundCategory);
   hull_->ApplyForceToCenter(vec(rng.uniform(-kInitialRandomForce, kInitialRandomForce), 0.0), true);
 
   b2PolygonShape upper_shape;

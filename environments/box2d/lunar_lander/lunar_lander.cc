@@ -180,7 +180,8 @@ void LunarLander::build_lander(Rng& rng) {
   const double initial_x = kViewportWidth / 2;
   const double initial_y = kViewportHeight;
 
-  lander_ = box2d::create_hull(world_.get(), vec(initial_x, initial_y), kLanderPolygon, kScale, kLanderCategory, kGroundCategory);
+  lander_ = box2d::create_hull(world_.get(), vec(initial_x, initial_y), kLanderPolygon, kScale, kLanderCategory,
+                               kGroundCategory);
   const double force_x = rng.uniform(-kInitialRandomForce, kInitialRandomForce);
   const double force_y = rng.uniform(-kInitialRandomForce, kInitialRandomForce);
   lander_->ApplyForceToCenter(vec(force_x, force_y), true);
