@@ -22,7 +22,8 @@ include(GNUInstallDirs)
 # The library: the core API plus every environment family. Families register themselves with static
 # registrars, so a new env folder needs no edit here; the library is shared so no registrar is dropped
 # by the linker.
-file(GLOB_RECURSE SAFEGYM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/environments/*.cc)
+file(GLOB_RECURSE SAFEGYM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/environments/*.cc
+  ${PROJECT_SOURCE_DIR}/render/*.cc)
 # assets/**/*.xml are embedded as string literals (cmake/embed_assets.cmake), regenerated when an asset changes.
 file(GLOB_RECURSE SAFEGYM_ASSETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.xml)
 set(SAFEGYM_EMBEDDED_ASSETS ${PROJECT_BINARY_DIR}/generated/embedded_assets.cc)
@@ -43,6 +44,12 @@ target_link_libraries(safegym PRIVATE mujoco::mujoco)
 # Box2D 2.4 (Debian's libbox2d-dev ships a CMake config): the lunar lander and bipedal walker.
 find_package(box2d REQUIRED)
 target_link_libraries(safegym PRIVATE box2d::box2d)
+# Off-screen rendering (render/): OSMesa for a GL context without display or GPU, Cairo for 2-D drawing,
+# libpng for PNG files, FFmpeg's libraries for MP4 (H.264) and GIF.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SAFEGYM_RENDER_DEPS REQUIRED IMPORTED_TARGET
+  osmesa cairo libpng libavcodec libavformat libavutil libswscale libavfilter)
+target_link_libraries(safegym PRIVATE PkgConfig::SAFEGYM_RENDER_DEPS)
 target_include_directories(safegym PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

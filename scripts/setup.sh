@@ -14,6 +14,10 @@ packages=(
   nlohmann-json3-dev           # --json output and result files
   libopenmpi-dev openmpi-bin   # `safegym sweep` under mpirun (and its 2-rank test)
   python3                      # bench/run_benchmarks.sh table
+  libosmesa6-dev               # render/: off-screen OpenGL without a display or GPU
+  libcairo2-dev libpng-dev     # render/: 2-D drawing and PNG files
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavfilter-dev  # render/: MP4 and GIF
+  ffmpeg                       # ffprobe, which the video tests use to decode what was written
 )
 
 missing=()
