@@ -1,6 +1,7 @@
 #include "environments/core/vector_env.h"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <stdexcept>
 #include <thread>
@@ -282,29 +283,55 @@ void VectorEnv::send(std::span<const double> actions, std::span<const int> env_i
 
 void VectorEnv::drain_queue(void* self, int /*worker*/) {
   auto& envs = *static_cast<VectorEnv*>(self);
+  std::array<int, kMaxClaim> ids;
   std::uint64_t claimed = envs.queue_claimed_.load(std::memory_order_relaxed);
   for (;;) {
-    if (claimed >= envs.queue_published_.load(std::memory_order_acquire)) return;
-    // Read the id before claiming it: while unclaimed its slot cannot be reused, but once claimed, other
-    // workers may finish later slots, the caller receive and send them again and overwrite this one.
-    const int id = envs.queue_[claimed % envs.num_envs_].load(std::memory_order_relaxed);
-    if (!envs.queue_claimed_.compare_exchange_weak(claimed, claimed + 1, std::memory_order_acq_rel,
+    const std::uint64_t published = envs.queue_published_.load(std::memory_order_acquire);
+    if (claimed >= published) return;
+    const int count = envs.claim_size(published - claimed);
+    // Read the ids before claiming them: while unclaimed their slots cannot be reused, but once claimed, other
+    // workers may finish later slots, the caller receive and send them again and overwrite these.
+    for (int k = 0; k < count; ++k) ids[k] = envs.queue_[(claimed + k) % envs.num_envs_].load(std::memory_order_relaxed);
+    if (!envs.queue_claimed_.compare_exchange_weak(claimed, claimed + count, std::memory_order_acq_rel,
                                                    std::memory_order_relaxed)) {
       continue;  // `claimed` now holds the current value
     }
-    envs.step_sent_env(id);
+    envs.step_sent_envs(std::span<const int>(ids.data(), count));
     claimed = envs.queue_claimed_.load(std::memory_order_relaxed);
   }
 }
 
-void VectorEnv::step_sent_env(int i) {
-  try {
-    step_env(i, row(sent_actions_, i, act_dim_));
-  } catch (...) {
-    const std::lock_guard lock(async_error_mutex_);
-    if (!async_error_) async_error_ = std::current_exception();
+int VectorEnv::claim_size(std::uint64_t queued) const {
+  // A few claims per thread over what is queued: one env at a time when envs are few or slow to step, up to
+  // kMaxClaim when many tiny envs are queued (one shared atomic per env would make it bounce between cores).
+  const std::uint64_t share = queued / (4 * static_cast<std::uint64_t>(num_threads_));
+  return static_cast<int>(std::clamp<std::uint64_t>(share, 1, kMaxClaim));
+}
+
+void VectorEnv::step_sent_envs(std::span<const int> ids) {
+  for (const int i : ids) {
+    try {
+      step_env(i, row(sent_actions_, i, act_dim_));
+    } catch (...) {
+      const std::lock_guard lock(async_error_mutex_);
+      if (!async_error_) async_error_ = std::current_exception();
+    }
   }
-  const std::uint64_t sequence = results_claimed_.fetch_add(1, std::memory_order_relaxed);
+  // Results go out in the order they finished, the ids of one claim together: one claim of ring rows, then one
+  // count per recv batch the rows fall into.
+  const std::uint64_t first = results_claimed_.fetch_add(ids.size(), std::memory_order_relaxed);
+  for (std::size_t k = 0; k < ids.size(); ++k) write_result(ids[k], first + k);
+  for (std::uint64_t sequence = first; sequence < first + ids.size();) {
+    const std::uint64_t batch_end = (sequence / batch_size_ + 1) * batch_size_;
+    const std::uint64_t rows = std::min<std::uint64_t>(batch_end, first + ids.size()) - sequence;
+    Batch& out = ring_batch(sequence);
+    const auto filled = out.filled.fetch_add(static_cast<std::uint32_t>(rows), std::memory_order_acq_rel) + rows;
+    if (filled == static_cast<std::uint32_t>(batch_size_)) out.filled.notify_all();
+    sequence += rows;
+  }
+}
+
+void VectorEnv::write_result(int i, std::uint64_t sequence) {
   Batch& out = ring_batch(sequence);
   const std::size_t r = sequence % batch_size_;
   copy_row(batch_.obs, i, out.obs, r, obs_dim_);
@@ -319,9 +346,6 @@ void VectorEnv::step_sent_env(int i) {
     copy_row(batch_.final_info, i, out.final_info, r, info_dim_);
   }
   out.env_ids[r] = i;
-  if (out.filled.fetch_add(1, std::memory_order_acq_rel) + 1 == static_cast<std::uint32_t>(batch_size_)) {
-    out.filled.notify_all();
-  }
 }
 
 VectorStep VectorEnv::recv() {

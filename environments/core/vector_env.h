@@ -141,9 +141,14 @@ class VectorEnv {
   void check_action(int i, std::span<const double> action) const;
   void step_env(int i, std::span<const double> action);
 
+  // The most queued envs one worker claims at once in asynchronous mode.
+  static constexpr int kMaxClaim = 32;
   static void drain_queue(void* self, int worker);
-  // Step a sent env and copy its row into the next free row of the recv batch ring.
-  void step_sent_env(int i);
+  // How many of `queued` envs a worker claims at once.
+  int claim_size(std::uint64_t queued) const;
+  // Step claimed sent envs, then copy their rows into the next free rows of the recv batch ring.
+  void step_sent_envs(std::span<const int> ids);
+  void write_result(int i, std::uint64_t sequence);
   Batch& ring_batch(std::uint64_t sequence) { return *ring_[(sequence / batch_size_) % ring_.size()]; }
   void require_no_pending(const char* call) const;
   std::string where() const;  // "VectorEnv(id)", the start of every error message
