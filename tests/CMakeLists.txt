@@ -33,3 +33,7 @@ target_link_libraries(safegym_golden_rollout PUBLIC safegym)
 target_link_libraries(test_golden PRIVATE safegym_golden_rollout)
 add_executable(safegym_golden_tool golden_tool.cc)
 target_link_libraries(safegym_golden_tool PRIVATE safegym_golden_rollout)
+
+# test_render_png reads the PNGs it wrote back with libpng.
+pkg_check_modules(SAFEGYM_TEST_LIBPNG REQUIRED IMPORTED_TARGET libpng)
+target_link_libraries(test_render_png PRIVATE PkgConfig::SAFEGYM_TEST_LIBPNG)

@@ -1,0 +1,33 @@
+// OsmesaContext: an off-screen OpenGL context rendered in software by Mesa (OSMesa), so drawing needs neither a
+// display (DISPLAY may be unset) nor a GPU. One per renderer instance; use it from one thread at a time.
+//
+// OSMesa draws into a framebuffer in our own memory. That buffer is only what OSMesaMakeCurrent requires: the
+// MuJoCo renderer draws into MuJoCo's offscreen framebuffer object and reads it back from there. How MuJoCo finds
+// OSMesa's GL functions is explained in mujoco_renderer.cc.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+struct osmesa_context;  // OSMesaContext of <GL/osmesa.h>, kept out of this header
+
+namespace safegym::render {
+
+class OsmesaContext {
+ public:
+  // Throws std::runtime_error if Mesa cannot create the context.
+  OsmesaContext();
+  ~OsmesaContext();
+  OsmesaContext(const OsmesaContext&) = delete;
+  OsmesaContext& operator=(const OsmesaContext&) = delete;
+
+  // Make this the calling thread's current GL context (a no-op if it already is). Throws std::runtime_error on
+  // failure.
+  void make_current();
+
+ private:
+  osmesa_context* context_ = nullptr;
+  std::vector<std::uint8_t> framebuffer_;
+};
+
+}  // namespace safegym::render
