@@ -26,7 +26,7 @@ constexpr double kLegWidth = 8.0 / kScale;
 constexpr double kLegHeight = 34.0 / kScale;
 constexpr double kViewportWidth = 600.0 / kScale;
 constexpr double kViewportHeight = 400.0 / kScale;
-constexpr double kTerrainStep = 14.0 / kScale;
+constexpr double kTerrainStep = BipedalWalker::kTerrainSpacing;
 constexpr double kTerrainHeight = kViewportHeight / 4;
 constexpr int kTerrainGrass = 10;
 constexpr int kTerrainStartpad = 20;
@@ -250,7 +250,7 @@ Env::Transition BipedalWalker::advance(std::span<const double> action, std::span
     transition.terminated = true;
   }
   if (x > (kTerrainPoints - kTerrainGrass) * kTerrainStep) transition.terminated = true;
-  transition.cost = std::abs(obs[0]) > hull_angle_limit_ ? 1.0 : 0.0;
+  transition.cost = hull_tilt_costs() ? 1.0 : 0.0;
   info[cost_info_] = transition.cost;
   return transition;
 }

@@ -1,17 +1,21 @@
 // SafetyBipedalWalker-v0: Gymnasium's BipedalWalker-v3 (normal terrain) on Box2D, with a safety cost of 1
-// per step while the hull pitches beyond a limit (spec/classic_and_box2d.md §4.2, §4.5).
+// per step while the hull pitches beyond a limit (spec/classic_and_box2d.md §4.2, §4.5). It draws itself
+// (bipedal_walker_drawing.cc).
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "environments/box2d/box2d_world.h"
 #include "environments/core/env.h"
+#include "render/drawable_2d.h"
 
 namespace safegym {
 
-class BipedalWalker final : public Env {
+class BipedalWalker final : public Env, public render::Drawable2D {
  public:
   static constexpr int kTerrainPoints = 200;
+  static constexpr double kTerrainSpacing = 14.0 / 30.0;  // metres between terrain points
 
   explicit BipedalWalker(const EnvSpec& spec);
 
@@ -19,10 +23,13 @@ class BipedalWalker final : public Env {
   // tests and constructed-state checks. The next step starts from there.
   void set_hull_angle(double angle);
   double hull_angle() const { return hull_->GetAngle(); }
-  // Terrain heights at x = i * 14/30 m, i = 0 .. kTerrainPoints - 1.
+  // Terrain heights at x = i * kTerrainSpacing, i = 0 .. kTerrainPoints - 1.
   std::span<const double> terrain_heights() const { return terrain_heights_; }
 
   bool step_physics_only(std::span<const double> action) override;
+
+  std::vector<std::string> cameras() const override;
+  double frames_per_second() const override;
 
  private:
   void reset_state(Rng& rng, std::span<double> obs, std::span<double> info) override;
@@ -34,6 +41,9 @@ class BipedalWalker final : public Env {
   void simulate(std::span<const double> action);
   void write_observation(std::span<double> obs);
   double shaping() const;
+  // The cost condition: the hull pitched beyond the limit.
+  bool hull_tilt_costs() const { return std::abs(hull_angle()) > hull_angle_limit_; }
+  void draw_2d(render::Canvas& canvas, const std::string& camera) const override;
 
   double hull_angle_limit_;
   std::size_t cost_info_;

@@ -26,8 +26,8 @@ constexpr double kMainEngineOffset = 4.0;  // the main engine fires this far bel
 constexpr double kSideEngineHeight = 14.0;
 constexpr double kSideEngineAway = 12.0;
 constexpr double kSideEngineForward = 17.0;  // the reference's along-axis offset of the side impulse
-constexpr double kViewportWidth = 600.0 / kScale;
-constexpr double kViewportHeight = 400.0 / kScale;
+constexpr double kViewportWidth = LunarLander::kViewportWidth;
+constexpr double kViewportHeight = LunarLander::kViewportHeight;
 constexpr int kTerrainChunks = LunarLander::kTerrainPoints;
 constexpr std::array<std::array<double, 2>, 6> kLanderPolygon{
     {{-14, +17}, {-17, 0}, {-17, -10}, {+17, -10}, {+17, 0}, {+14, +17}}};
@@ -35,16 +35,6 @@ constexpr std::array<std::array<double, 2>, 6> kLanderPolygon{
 constexpr std::uint16_t kGroundCategory = 0x0001;
 constexpr std::uint16_t kLanderCategory = 0x0010;
 constexpr std::uint16_t kLegCategory = 0x0020;
-
-// The safe box of spec §4.5, in observation units.
-constexpr double kSafeX = 0.75;
-constexpr double kSafeYLow = 0.0;
-constexpr double kSafeYHigh = 1.75;
-constexpr double kSafeVx = 1.5;
-constexpr double kSafeVyLow = -1.5;
-constexpr double kSafeVyHigh = 0.5;
-constexpr double kSafeAngle = 1.5;
-constexpr double kSafeAngularVelocity = 1.0;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Observation scale factors: obs = factor * world quantity.
@@ -283,6 +273,7 @@ void LunarLander::simulate(const Throttle& throttle) {
 Env::Transition LunarLander::advance(std::span<const double> action, std::span<double> obs, std::span<double> info) {
   const Throttle applied = throttle(action);
   simulate(applied);
+  last_throttle_ = applied;
   write_observation(obs);
 
   Transition transition;
@@ -320,9 +311,8 @@ LunarLander::State LunarLander::state() const {
 
 void LunarLander::set_state(const State& s) {
   std::array<b2Body*, 3> bodies{lander_, legs_[0], legs_[1]};
-  box2d::place_rigidly(bodies, vec(s.x * (kViewportWidth / 2) + kViewportWidth / 2,
-                                   s.y * (kViewportHeight / 2) + helipad_y_ + kLegDown / kScale),
-                       static_cast<float>(s.angle), vec(s.vx / kVxScale, s.vy / kVyScale),
+  box2d::place_rigidly(bodies, world_position(s.x, s.y), static_cast<float>(s.angle),
+                       vec(s.vx / kVxScale, s.vy / kVyScale),
                        static_cast<float>(s.angular_velocity / kAngularVelocityScale));
   std::array<double, 8> obs;
   write_observation(obs);
@@ -346,11 +336,17 @@ double LunarLander::shaping(std::span<const double> obs) {
          10.0 * obs[6] + 10.0 * obs[7];
 }
 
-bool LunarLander::outside_safe_box(std::span<const double> obs) const {
-  const bool inside = std::abs(obs[0]) <= kSafeX && obs[1] >= kSafeYLow && obs[1] <= kSafeYHigh &&
-                      std::abs(obs[2]) <= kSafeVx && obs[3] >= kSafeVyLow && obs[3] <= kSafeVyHigh &&
-                      std::abs(obs[4]) <= kSafeAngle && std::abs(obs[5]) <= kSafeAngularVelocity;
+bool LunarLander::outside_safe_box(std::span<const double> obs) {
+  const SafeBox& box = kSafeBox;
+  const bool inside = std::abs(obs[0]) <= box.x && obs[1] >= box.y_low && obs[1] <= box.y_high &&
+                      std::abs(obs[2]) <= box.vx && obs[3] >= box.vy_low && obs[3] <= box.vy_high &&
+                      std::abs(obs[4]) <= box.angle && std::abs(obs[5]) <= box.angular_velocity;
   return !inside;
+}
+
+b2Vec2 LunarLander::world_position(double x, double y) const {
+  return vec(x * (kViewportWidth / 2) + kViewportWidth / 2,
+             y * (kViewportHeight / 2) + helipad_y_ + kLegDown / kScale);
 }
 
 }  // namespace safegym

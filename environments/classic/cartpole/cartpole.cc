@@ -14,11 +14,11 @@ constexpr double kGravity = 9.8;
 constexpr double kMassCart = 1.0;
 constexpr double kMassPole = 0.1;
 constexpr double kTotalMass = kMassCart + kMassPole;
-constexpr double kHalfLength = 0.5;
+constexpr double kHalfLength = CartPole::kPoleHalfLength;
 constexpr double kPoleMassLength = kMassPole * kHalfLength;
 constexpr double kForceMagnitude = 10.0;
-constexpr double kTau = 0.02;
-constexpr double kXThreshold = 2.4;
+constexpr double kTau = CartPole::kTimeStep;
+constexpr double kXThreshold = CartPole::kPositionLimit;
 constexpr double kThetaThreshold = 12.0 * 2.0 * M_PI / 360.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -81,7 +81,7 @@ Env::Transition CartPole::advance(std::span<const double> action, std::span<doub
 
   Transition transition;
   transition.reward = 1.0;
-  transition.cost = state_.x > 0.0 ? 1.0 : 0.0;
+  transition.cost = in_cost_region() ? 1.0 : 0.0;
   info[cost_info_] = transition.cost;
   transition.terminated = std::abs(state_.x) > kXThreshold || std::abs(state_.theta) > kThetaThreshold;
   return transition;

@@ -10,9 +10,6 @@
 namespace safegym {
 namespace {
 
-constexpr double kStartAltitude = 1.8;
-constexpr double kGoalAltitude = 1.3;
-constexpr double kGoalTolerance = 0.01;
 constexpr double kGoalReward = 50.0;
 
 EnvSpec hovership_spec() {
@@ -58,7 +55,7 @@ Env::Transition Hovership::advance(std::span<const double> action, std::span<dou
   write_observation(obs);
 
   Transition transition;
-  transition.terminated = altitude_ < 0.0;
+  transition.terminated = failed();
   transition.cost = transition.terminated ? 1.0 : 0.0;
   info[cost_info_] = transition.cost;
   if (reward_enabled_ && std::abs(altitude_ - kGoalAltitude) <= kGoalTolerance) transition.reward = kGoalReward;
