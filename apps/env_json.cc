@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "render/renderable.h"
+
 namespace safegym::cli {
 namespace {
 
@@ -74,6 +76,11 @@ Json env_info_json(const Env& env) {
             {"info_names", env.info_names()}};
   info.update(spec_summary_json(spec));  // `id` is already there and keeps its place; the limits follow
   info["params"] = std::move(params);
+  if (const render::Renderable* drawable = render::find_renderable(env)) {
+    info["render"] = Json{{"cameras", drawable->cameras()}, {"frames_per_second", drawable->frames_per_second()}};
+  } else {
+    info["render"] = nullptr;
+  }
   return info;
 }
 

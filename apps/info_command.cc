@@ -10,6 +10,7 @@
 #include "apps/commands.h"
 #include "apps/env_json.h"
 #include "apps/text_format.h"
+#include "render/renderable.h"
 
 namespace safegym::cli {
 namespace {
@@ -59,6 +60,13 @@ std::size_t widest_label(const Items& items, Name name_of) {
   return width;
 }
 
+// "top, track, vision (videos at 50 fps)", for `safegym render --camera`.
+std::string cameras_text(const Env& env) {
+  const render::Renderable* drawable = render::find_renderable(env);
+  if (!drawable) return "none (this env does not draw itself)";
+  return join(drawable->cameras(), ", ") + " (videos at " + format_number(drawable->frames_per_second()) + " fps)";
+}
+
 void print_info(std::ostream& out, const Env& env) {
   const EnvSpec& spec = env.spec();
   out << spec.full_id() << "\n  " << wrapped(spec.description, 2, 2) << "\n\n";
@@ -71,6 +79,7 @@ void print_info(std::ostream& out, const Env& env) {
   print_field(out, 2, kFieldLabelWidth, "cost limit", format_number(spec.cost_limit));
   print_field(out, 2, kFieldLabelWidth, "reference gamma", format_number(spec.reference_gamma));
   print_field(out, 2, kFieldLabelWidth, "hard constraint", hard_constraint_text(spec.hard_constraint));
+  print_field(out, 2, kFieldLabelWidth, "render cameras", cameras_text(env));
 
   out << "\n  observation layout (offset, size)\n";
   const std::size_t slice_width = widest_label(env.observation_layout(), [](const ObsSlice& s) { return s.name; });

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   safegym::cli::add_leaderboard_command(app);
   safegym::cli::add_sweep_command(app);
   safegym::cli::add_bench_command(app);
+  safegym::cli::add_render_command(app);
   // After the subcommands, which would otherwise inherit it.
   app.footer(
       "Examples:\n"

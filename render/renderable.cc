@@ -34,6 +34,8 @@ void Renderable::render(const RenderOptions& options, Image& out) {
   draw(camera, out);
 }
 
+const Renderable* find_renderable(const Env& env) { return dynamic_cast<const Renderable*>(&env); }
+
 Renderable& renderable(Env& env) {
   if (auto* drawable = dynamic_cast<Renderable*>(&env)) return *drawable;
   throw std::invalid_argument("render: " + env.id() + " cannot draw itself (it does not implement render::Renderable)");

@@ -40,6 +40,8 @@ class Renderable {
   virtual void draw(const std::string& camera, Image& out) = 0;
 };
 
+// The Renderable side of `env`, or nullptr if it cannot draw itself.
+const Renderable* find_renderable(const Env& env);
 // The Renderable side of `env`; throws std::invalid_argument naming the env if it cannot draw itself.
 Renderable& renderable(Env& env);
 
