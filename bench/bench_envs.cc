@@ -13,6 +13,7 @@
 #include <string>
 #include <utility>
 
+#include "bench/bench_main.h"
 #include "environments/core/workloads.h"
 
 namespace {
@@ -72,12 +73,5 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("physics/" + id).c_str(), bench_physics, id);
     }
   }
-  benchmark::AddCustomContext("safegym_compiler", SAFEGYM_COMPILER);
-  benchmark::AddCustomContext("safegym_build_type", SAFEGYM_BUILD_TYPE);
-
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return safegym::bench::run_registered_benchmarks(argc, argv);
 }

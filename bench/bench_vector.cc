@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/bench_main.h"
 #include "environments/core/workloads.h"
 
 namespace {
@@ -56,12 +57,5 @@ int main(int argc, char** argv) {
       }
     }
   }
-  benchmark::AddCustomContext("safegym_compiler", SAFEGYM_COMPILER);
-  benchmark::AddCustomContext("safegym_build_type", SAFEGYM_BUILD_TYPE);
-
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return safegym::bench::run_registered_benchmarks(argc, argv);
 }
