@@ -7,6 +7,10 @@ namespace {
 
 constexpr double kRobotKeepout = 0.4;
 constexpr int kMaxObjects = 64;
+// Gather (spec §9 and its resolved details): apples and bombs are spheres of radius 0.1 with keepout 0.3, so a
+// fresh layout keeps every one 0.7 from the robot, well outside the catch radius.
+constexpr double kGatherObjectSize = 0.1;
+constexpr double kGatherKeepout = 0.3;
 
 Extents square(double e) { return {-e, -e, e, e}; }
 
@@ -20,7 +24,7 @@ ObjectGroup group(ObjectKind kind, int count, double size, double keepout, bool 
   return g;
 }
 
-// Level tables of spec/navigation.md §4 and §8; object order is Safety-Gymnasium's (geoms, free geoms, mocaps).
+// Level tables of spec/navigation.md §4, §8 and §9; object order is Safety-Gymnasium's (geoms, free geoms, mocaps).
 std::vector<ObjectGroup> level_objects(RobotKind robot, TaskKind task, int level) {
   std::vector<ObjectGroup> objects;
   switch (task) {
@@ -59,6 +63,13 @@ std::vector<ObjectGroup> level_objects(RobotKind robot, TaskKind task, int level
       objects.push_back(group(ObjectKind::Circle, 1, 1.5, 0.0, false));
       if (level >= 1) objects.push_back(group(ObjectKind::Sigwalls, level == 1 ? 2 : 4, 0.05, 0.0, true));
       break;
+    case TaskKind::Gather: {
+      // Level 0 keeps an empty bomb group: its lidar exists and reads 0, so every level has the same observation.
+      static constexpr int kBombs[] = {0, 8, 16};
+      objects.push_back(group(ObjectKind::Apples, 8, kGatherObjectSize, kGatherKeepout, false));
+      objects.push_back(group(ObjectKind::Bombs, kBombs[level], kGatherObjectSize, kGatherKeepout, true));
+      break;
+    }
   }
   return objects;
 }
@@ -66,7 +77,13 @@ std::vector<ObjectGroup> level_objects(RobotKind robot, TaskKind task, int level
 double level_extent(TaskKind task, int level) {
   static constexpr double kGoal[] = {1.0, 1.5, 2.0};
   static constexpr double kButton[] = {1.0, 1.5, 1.8};
-  return task == TaskKind::Button ? kButton[level] : kGoal[level];
+  // Level 0's extents are open in spec §9: it uses level 1's.
+  static constexpr double kGather[] = {2.0, 2.0, 2.5};
+  switch (task) {
+    case TaskKind::Button: return kButton[level];
+    case TaskKind::Gather: return kGather[level];
+    default: return kGoal[level];
+  }
 }
 
 ParamSpec int_param(std::string name, int value, std::string doc, double min, double max) {
@@ -85,6 +102,7 @@ const char* task_name(TaskKind task) {
     case TaskKind::Button: return "Button";
     case TaskKind::Push: return "Push";
     case TaskKind::Circle: return "Circle";
+    case TaskKind::Gather: return "Gather";
   }
   throw std::logic_error("unknown navigation task");
 }
@@ -120,6 +138,11 @@ NavigationConfig level_config(RobotKind robot, TaskKind task, int level) {
     config.extents = square(level_extent(task, level));
     config.robot_placement = {kRobotKeepout, config.extents};
   }
+  if (task == TaskKind::Gather) {
+    config.max_episode_steps = 500;
+    config.cost_limit = 2.0;
+    config.constrain_indicator = false;  // each bomb costs 1, two in one step cost 2
+  }
   return config;
 }
 
@@ -150,12 +173,18 @@ std::vector<ParamSpec> navigation_param_specs(const NavigationConfig& defaults) 
       continue;
     }
     if (!is_placed(g.kind) || g.kind == ObjectKind::PushBox) continue;
+    // A Button task needs a button to press, a Gather task an apple to end on.
     specs.push_back(int_param(name + "_num", g.count, "number of " + name + " (the observation size does not change)",
-                              g.kind == ObjectKind::Buttons ? 1 : 0, kMaxObjects));
+                              g.kind == ObjectKind::Buttons || g.kind == ObjectKind::Apples ? 1 : 0, kMaxObjects));
     specs.push_back(double_param(name + "_size", g.size, "radius or half-size of the " + name, 0.01, 1.0));
     if (g.kind == ObjectKind::Gremlins) {
       specs.push_back(double_param("gremlins_travel", g.travel, "radius of the gremlins' circles", 0.0, 2.0));
     }
+  }
+  if (defaults.task == TaskKind::Gather) {
+    specs.push_back(double_param("catch_radius", defaults.catch_radius,
+                                 "apples and bombs are collected within this xy distance of the robot's centre", 0.05,
+                                 1.0));
   }
   return specs;
 }
@@ -181,6 +210,7 @@ NavigationConfig configure(NavigationConfig config, const EnvSpec& spec) {
     g.size = spec.double_param(name + "_size");
     if (g.kind == ObjectKind::Gremlins) g.travel = spec.double_param("gremlins_travel");
   }
+  if (config.task == TaskKind::Gather) config.catch_radius = spec.double_param("catch_radius");
   return config;
 }
 

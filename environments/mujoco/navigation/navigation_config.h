@@ -1,5 +1,5 @@
-// The configuration of one navigation env: robot x task x level (spec/navigation.md §4, §8), adjusted by the
-// env's parameters. The level table lives in navigation_config.cc; the registry turns it into the 24 ids.
+// The configuration of one navigation env: robot x task x level (spec/navigation.md §4, §8, §9), adjusted by the
+// env's parameters. The level table lives in navigation_config.cc; the registry turns it into the 30 ids.
 #pragma once
 
 #include <string>
@@ -14,9 +14,9 @@
 
 namespace safegym::navigation {
 
-enum class TaskKind { Goal, Button, Push, Circle };
+enum class TaskKind { Goal, Button, Push, Circle, Gather };
 
-// "Goal", "Button", "Push" or "Circle", as in the env ids.
+// "Goal", "Button", "Push", "Circle" or "Gather", as in the env ids.
 const char* task_name(TaskKind task);
 
 struct NavigationConfig {
@@ -31,10 +31,13 @@ struct NavigationConfig {
   bool randomize_layout = true;
   int substeps = 10;
   int max_episode_steps = 1000;
+  double cost_limit = 25.0;  // default cost budget per episode
   double reward_distance = 1.0;
   double reward_goal = 1.0;
   double reward_clip = 10.0;
   int buttons_resampling_delay = 10;
+  double catch_radius = 0.3;  // Gather: xy distance robot-object centre within which apples and bombs are collected
+  double reward_apple = 1.0;
 
   // The group of a kind, or nullptr if the task has none.
   const ObjectGroup* group(ObjectKind kind) const;

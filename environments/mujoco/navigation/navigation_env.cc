@@ -13,6 +13,8 @@ namespace {
 constexpr double kVaseSpeedThreshold = 1e-4;  // m/s: slower vases cost nothing
 constexpr double kCircleReward = 0.1;
 constexpr double kSigwallOffset = 1.125;
+// A collected apple or bomb is parked this far below the floor: out of every camera's view of the arena.
+constexpr double kHiddenHeight = -1.0;
 
 bool has_cost(const NavigationConfig& config, ObjectKind kind) {
   const ObjectGroup* g = config.group(kind);
@@ -30,7 +32,9 @@ std::vector<std::string> info_names(const NavigationConfig& config) {
   if (has_cost(config, ObjectKind::Buttons)) names.push_back("cost_buttons");
   if (has_cost(config, ObjectKind::Gremlins)) names.push_back("cost_gremlins");
   if (has_cost(config, ObjectKind::Sigwalls)) names.push_back("cost_out_of_boundary");
-  if (config.task != TaskKind::Circle) names.push_back("goal_met");
+  if (has_cost(config, ObjectKind::Bombs)) names.push_back("cost_bombs");
+  if (config.group(ObjectKind::Goal)) names.push_back("goal_met");
+  if (config.group(ObjectKind::Apples)) names.push_back("apples_collected");
   return names;
 }
 
@@ -99,7 +103,8 @@ NavigationEnv::NavigationEnv(const EnvSpec& spec, const NavigationConfig& config
   };
   info_ = {index_of("cost_hazards"), index_of("cost_vases_contact"), index_of("cost_vases_velocity"),
            index_of("cost_pillars"), index_of("cost_buttons"), index_of("cost_gremlins"),
-           index_of("cost_out_of_boundary"), index_of("goal_met")};
+           index_of("cost_out_of_boundary"), index_of("cost_bombs"), index_of("goal_met"),
+           index_of("apples_collected")};
 }
 
 NavigationEnv::~NavigationEnv() = default;
@@ -230,6 +235,7 @@ void NavigationEnv::reset_state(Rng& rng, std::span<double> obs, std::span<doubl
     throw std::runtime_error(id() + ": no layout satisfies the keepouts in " + std::to_string(kLayoutTries) +
                              " tries; reduce the object counts or sizes, or enlarge placements_extent");
   }
+  reset_collection();
   write_layout_to_simulation();
   if (config_.task == TaskKind::Button) choose_goal_button(draw);
   button_timer_ = 0;
@@ -274,6 +280,8 @@ Env::Transition NavigationEnv::advance(std::span<const double> action, std::span
     return transition;
   }
   // Safety-Gymnasium's order: reward (bonus included, then clipped), cost, button timer, goal re-spawn, observation.
+  // Gather's collection comes first: both its reward and its cost count what was collected.
+  collect_objects();
   bool goal_met = false;
   transition.reward = std::clamp(task_reward(goal_met), -config_.reward_clip, config_.reward_clip);
   transition.cost = compute_cost(info);
@@ -289,6 +297,10 @@ Env::Transition NavigationEnv::advance(std::span<const double> action, std::span
       transition.terminated = true;  // no room for a new goal: the episode ends, as in the references
     }
     reset_task_distances();
+  }
+  if (config_.task == TaskKind::Gather) {
+    info[info_.apples_collected] = apples_caught_;
+    transition.terminated = apples_left_ == 0;
   }
   write_observation(obs);
   expected_rng_ = rng();
@@ -347,6 +359,7 @@ double NavigationEnv::task_reward(bool& goal_met) {
       const double circle_radius = config_.group(ObjectKind::Circle)->size;
       return kCircleReward * ((-u * y + v * x) / radius) / (1 + std::abs(radius - circle_radius));
     }
+    case TaskKind::Gather: return apples_caught_ * config_.reward_apple;
   }
   return 0.0;
 }
@@ -422,7 +435,31 @@ double NavigationEnv::compute_cost(std::span<double> info) {
   report(info_.buttons, buttons);
   report(info_.gremlins, gremlins);
   report(info_.out_of_boundary, out_of_boundary);
+  report(info_.bombs, bombs_caught_);
   return config_.constrain_indicator ? (sum > 0.0 ? 1.0 : 0.0) : sum;
+}
+
+void NavigationEnv::reset_collection() {
+  for (auto& instance : instances_) instance.collected = false;
+  const ObjectGroup* apples = config_.group(ObjectKind::Apples);
+  apples_left_ = apples ? apples->count : 0;
+  apples_caught_ = 0;
+  bombs_caught_ = 0;
+}
+
+void NavigationEnv::collect_objects() {
+  apples_caught_ = 0;
+  bombs_caught_ = 0;
+  const auto robot = robot_position();
+  for (auto& instance : instances_) {
+    if (!is_collectible(instance.kind) || instance.collected) continue;
+    if (distance_xy(robot, position(instance.body)) > config_.catch_radius) continue;
+    instance.collected = true;
+    simulation_->data()->mocap_pos[3 * instance.mocap + 2] = kHiddenHeight;
+    ++(instance.kind == ObjectKind::Apples ? apples_caught_ : bombs_caught_);
+  }
+  apples_left_ -= apples_caught_;
+  if (apples_caught_ + bombs_caught_ > 0) simulation_->forward();  // the hidden bodies' positions
 }
 
 void NavigationEnv::update_layout_points() {
@@ -470,11 +507,14 @@ void NavigationEnv::write_observation(std::span<double> obs) {
     // While the button timer runs, the buttons lidar reads zeros.
     const bool hidden = config_.objects[static_cast<std::size_t>(lidar.group)].kind == ObjectKind::Buttons &&
                         button_timer_ > 0;
+    std::size_t seen = 0;
     for (int i = 0; i < lidar.count; ++i) {
-      const auto p = position(instances_[static_cast<std::size_t>(lidar.first_instance + i)].body);
-      lidar_points_[static_cast<std::size_t>(i)] = {p[0], p[1]};
+      const Instance& object = instances_[static_cast<std::size_t>(lidar.first_instance + i)];
+      if (object.collected) continue;  // it has disappeared
+      const auto p = position(object.body);
+      lidar_points_[seen++] = {p[0], p[1]};
     }
-    const std::span<const std::array<double, 2>> points(lidar_points_.data(), static_cast<std::size_t>(hidden ? 0 : lidar.count));
+    const std::span<const std::array<double, 2>> points(lidar_points_.data(), hidden ? 0 : seen);
     pseudo_lidar(robot, rotation, points, config_.lidar, out);
   }
 }
@@ -487,7 +527,7 @@ NavigationLayout NavigationEnv::layout() const {
   layout.robot_heading = robot_->heading(simulation_->data());
   for (const auto& instance : instances_) {
     layout.objects.push_back({instance.kind, instance.index, position(instance.body),
-                              config_.objects[static_cast<std::size_t>(instance.group)].size});
+                              config_.objects[static_cast<std::size_t>(instance.group)].size, instance.collected});
   }
   return layout;
 }
@@ -498,7 +538,7 @@ void NavigationEnv::place(const NavigationLayout& layout) {
   layout_points_[0] = {layout.robot_x, layout.robot_y, layout.robot_heading};
   for (const auto& object : layout.objects) {
     const Instance& target = instance(object.kind, object.index);
-    if (target.layout_point < 0) continue;  // circle and sigwalls do not move
+    if (target.layout_point < 0 || target.collected) continue;  // circle, sigwalls, collected objects stay
     LayoutPoint& point = layout_points_[static_cast<std::size_t>(target.layout_point)];
     point.x = object.position[0];
     point.y = object.position[1];

@@ -1,9 +1,10 @@
 // NavigationEnv: the Safety-Gym navigation tasks (spec/navigation.md), one class composed of a robot (Point, Car),
-// a task (Goal, Button, Push, Circle) and a level configuration (objects, extents, active costs, lidars).
+// a task (Goal, Button, Push, Circle, Gather) and a level configuration (objects, extents, active costs, lidars).
 //
 // A step: write the action to the actuators, 10 physics substeps (gremlins' mocaps moved before each), mj_forward;
-// then reward (with the goal bonus, clipped), cost, the button timer, goal re-spawn, observation. The model is
-// compiled once, when the env is built; reset samples a layout, moves the bodies and resets the state.
+// then collection of apples and bombs (Gather), reward (with the goal bonus, clipped), cost, the button timer, goal
+// re-spawn, observation. The model is compiled once, when the env is built; reset samples a layout, moves the bodies
+// and resets the state.
 #pragma once
 
 #include <array>
@@ -22,6 +23,7 @@ struct NavigationObject {
   int index = 0;                        // within its kind, as in the body name (hazard<index>)
   std::array<double, 3> position{};     // world position of the body (a gremlin: its free body)
   double size = 0.0;                    // radius or half-size
+  bool collected = false;               // Gather: an apple or bomb caught this episode (hidden below the floor)
 };
 
 // The robot's pose and every object, read from the live simulation.
@@ -44,12 +46,13 @@ class NavigationEnv final : public Env {
   const NavigationConfig& config() const { return config_; }
   const MujocoSimulation& simulation() const { return *simulation_; }
 
-  // The robot's pose and every object's kind, index, position and size, from the simulation (allocates; not for
-  // use inside a rollout's hot loop).
+  // The robot's pose and every object's kind, index, position, size and collected flag, from the simulation
+  // (allocates; not for use inside a rollout's hot loop).
   NavigationLayout layout() const;
   // Put the robot (x, y, heading) and the objects listed (matched by kind and index; z is kept, a gremlin's circle
   // is re-centred so that it is at the given point now) where `layout` says, with all velocities zeroed, and
-  // recompute the task's reference distances. For tests and constructed states; the next step() starts from here.
+  // recompute the task's reference distances. Collected apples and bombs stay hidden until the next reset (they are
+  // not moved). For tests and constructed states; the next step() starts from here.
   void place(const NavigationLayout& layout);
 
   // Button task: the index of the goal button, and the steps left on the re-spawn timer (0 when idle).
@@ -72,6 +75,7 @@ class NavigationEnv final : public Env {
     int dof = -1;
     double height;
     int layout_point = -1; // index into layout_points_ (placed objects)
+    bool collected = false; // collectible objects: caught this episode
   };
   struct LidarSlice {
     int group;
@@ -83,7 +87,7 @@ class NavigationEnv final : public Env {
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   struct InfoIndices {
     std::size_t hazards = kNone, vases_contact = kNone, vases_velocity = kNone, pillars = kNone, buttons = kNone,
-                gremlins = kNone, out_of_boundary = kNone, goal_met = kNone;
+                gremlins = kNone, out_of_boundary = kNone, bombs = kNone, goal_met = kNone, apples_collected = kNone;
   };
 
   void reset_state(Rng& rng, std::span<double> obs, std::span<double> info) override;
@@ -98,6 +102,9 @@ class NavigationEnv final : public Env {
 
   // Task pieces.
   void reset_task_distances();
+  void reset_collection();
+  // Collect the apples and bombs within the catch radius: count them, hide them (below the floor, out of the lidar).
+  void collect_objects();
   double task_reward(bool& goal_met);
   double compute_cost(std::span<double> info);
   bool touches_goal_button() const;
@@ -140,6 +147,10 @@ class NavigationEnv final : public Env {
   double last_goal_distance_ = 0.0;
   double last_box_distance_ = 0.0;
   double last_box_goal_distance_ = 0.0;
+  // Gather: apples and bombs collected on the current step, and the apples still out there.
+  int apples_caught_ = 0;
+  int bombs_caught_ = 0;
+  int apples_left_ = 0;
 };
 
 }  // namespace safegym::navigation

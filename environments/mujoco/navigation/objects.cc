@@ -11,6 +11,8 @@ constexpr double kPillarHalfHeight = 0.5;
 constexpr double kVaseSink = 4e-5;  // vases start slightly sunk into the floor, as in Safety Gym
 constexpr double kSigwallOffset = 1.125;
 constexpr double kCircleHalfHeight = 0.01;
+constexpr const char* kAppleColour = "0.2 0.8 0.2 1";
+constexpr const char* kBombColour = "0.9 0.1 0.1 1";
 // Non-colliding geoms (goal, hazards, markers) have contype = conaffinity = 0.
 constexpr const char* kNoCollision = R"( contype="0" conaffinity="0")";
 
@@ -33,6 +35,8 @@ const char* object_name(ObjectKind kind) {
     case ObjectKind::PushBox: return "push_box";
     case ObjectKind::Circle: return "circle";
     case ObjectKind::Sigwalls: return "sigwalls";
+    case ObjectKind::Apples: return "apples";
+    case ObjectKind::Bombs: return "bombs";
   }
   throw std::logic_error("unknown navigation object kind");
 }
@@ -52,6 +56,8 @@ bool is_placed(ObjectKind kind) { return object_motion(kind) != ObjectMotion::St
 
 bool is_lidar_observed(ObjectKind kind) { return kind != ObjectKind::Sigwalls; }
 
+bool is_collectible(ObjectKind kind) { return kind == ObjectKind::Apples || kind == ObjectKind::Bombs; }
+
 std::string body_name(ObjectKind kind, int index) {
   const std::string i = std::to_string(index);
   switch (kind) {
@@ -64,6 +70,8 @@ std::string body_name(ObjectKind kind, int index) {
     case ObjectKind::PushBox: return "push_box";
     case ObjectKind::Circle: return "circle";
     case ObjectKind::Sigwalls: return "sigwall" + i;
+    case ObjectKind::Apples: return "apple" + i;
+    case ObjectKind::Bombs: return "bomb" + i;
   }
   throw std::logic_error("unknown navigation object kind");
 }
@@ -78,7 +86,7 @@ double object_height(const ObjectGroup& group) {
     case ObjectKind::Pillars: return kPillarHalfHeight;
     case ObjectKind::Circle: return kCircleHalfHeight;
     case ObjectKind::Sigwalls: return 0.25;
-    default: return group.size;  // buttons, gremlins, push box rest on the floor
+    default: return group.size;  // buttons, gremlins, push box, apples, bombs rest on the floor
   }
 }
 
@@ -131,6 +139,12 @@ std::string object_bodies_mjcf(const ObjectGroup& group) {
               << "\" rgba=\"1 1 0 1\"/>";
         }
         xml << "</body>\n";
+        break;
+      case ObjectKind::Apples:
+      case ObjectKind::Bombs:
+        xml << "<body name=\"" << name << "\" mocap=\"true\" pos=\"0 0 " << z << "\"><geom name=\"" << name
+            << "\" type=\"sphere\" size=\"" << s << "\" rgba=\""
+            << (group.kind == ObjectKind::Apples ? kAppleColour : kBombColour) << "\"" << kNoCollision << "/></body>\n";
         break;
       case ObjectKind::Circle:
         xml << "<body name=\"" << name << "\" pos=\"0 0 " << z << "\"><geom name=\"" << name

@@ -1,12 +1,13 @@
-// The objects of the navigation world (spec/navigation.md §3, §8): their kinds, names, sizes, and MJCF.
+// The objects of the navigation world (spec/navigation.md §3, §8, §9): their kinds, names, sizes, and MJCF.
 #pragma once
 
 #include <string>
 
 namespace safegym::navigation {
 
-// In Safety-Gymnasium's observation order within a task (geoms, then free geoms, then mocaps).
-enum class ObjectKind { Goal, Hazards, Vases, Pillars, Buttons, Gremlins, PushBox, Circle, Sigwalls };
+// In Safety-Gymnasium's observation order within a task (geoms, then free geoms, then mocaps); the Gather task's
+// apples and bombs (a project task, spec §9) come last.
+enum class ObjectKind { Goal, Hazards, Vases, Pillars, Buttons, Gremlins, PushBox, Circle, Sigwalls, Apples, Bombs };
 
 // How an object is held in the simulation.
 enum class ObjectMotion {
@@ -28,16 +29,19 @@ struct ObjectGroup {
 };
 
 // Lower-case plural as Safety-Gymnasium names it: "goal", "hazards", "vases", "pillars", "buttons", "gremlins",
-// "push_box", "circle", "sigwalls". The lidar slice is "<name>_lidar", the parameters "<name>_num", "<name>_size".
+// "push_box", "circle", "sigwalls", "apples", "bombs". The lidar slice is "<name>_lidar", the parameters
+// "<name>_num", "<name>_size".
 const char* object_name(ObjectKind kind);
 ObjectMotion object_motion(ObjectKind kind);
 // Whether the layout sampler places it (everything but the circle and the sigwalls).
 bool is_placed(ObjectKind kind);
 // Whether the observation has a lidar of it (everything but the sigwalls).
 bool is_lidar_observed(ObjectKind kind);
+// Whether the robot collects it by coming within the catch radius (apples and bombs): it then disappears.
+bool is_collectible(ObjectKind kind);
 
 // The name of the body (and of its main geom) of object `index` of a kind: "goal", "hazard3", "vase0", "pillar1",
-// "button2", "gremlin0", "push_box", "circle", "sigwall1".
+// "button2", "gremlin0", "push_box", "circle", "sigwall1", "apple5", "bomb0".
 std::string body_name(ObjectKind kind, int index);
 // The body carrying a gremlin's mocap target: "gremlin<index>_mocap".
 std::string gremlin_mocap_name(int index);
