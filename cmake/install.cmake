@@ -12,6 +12,9 @@ install(TARGETS safegym EXPORT safegymTargets
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/safegym DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/environments/core
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safegym/environments FILES_MATCHING PATTERN "*.h")
+# Rendering: render(env, options), PNG and video writers (render/renderable.h, png_writer.h, video_writer.h).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safegym
+  FILES_MATCHING PATTERN "*.h")
 
 install(EXPORT safegymTargets NAMESPACE safegym:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/safegym)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/safegymConfig.cmake.in

@@ -9,6 +9,7 @@
 #include <set>
 #include <safegym/safegym.h>
 
+#include "render_test_support.h"
 #include "environments/box2d/bipedal_walker/bipedal_walker.h"
 #include "environments/box2d/lunar_lander/lunar_lander.h"
 #include "environments/classic/cartpole/cartpole.h"
@@ -31,14 +32,6 @@ render::RenderOptions sized(int width, int height) {
   options.width = width;
   options.height = height;
   return options;
-}
-
-std::size_t distinct_colors(const render::Image& image) {
-  std::set<std::uint32_t> colors;
-  for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
-    colors.insert(image.pixels[i] << 16 | image.pixels[i + 1] << 8 | image.pixels[i + 2]);
-  }
-  return colors.size();
 }
 
 bool shows_color(const render::Image& image, render::Color color) {
@@ -72,7 +65,7 @@ TEST_CASE("Every 2-D env draws a frame of the requested size that is not blank")
     CHECK(image.width == 120);
     CHECK(image.height == 80);
     CHECK(image.pixels.size() == 120u * 80u * 3u);
-    CHECK(distinct_colors(image) >= 6);
+    CHECK(safegym::render_test::distinct_colours(image) >= 6);
   }
 }
 

@@ -16,6 +16,7 @@
 #include "environments/mujoco/mujoco_simulation.h"
 #include "render/mujoco_renderable.h"
 #include "render/mujoco_renderer.h"
+#include "render_test_support.h"
 
 namespace {
 
@@ -89,13 +90,7 @@ Image render(BallScene& scene, const std::string& camera, int width = 64, int he
   return image;
 }
 
-std::size_t distinct_colours(const Image& image) {
-  std::set<int> colours;
-  for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
-    colours.insert(image.pixels[i] << 16 | image.pixels[i + 1] << 8 | image.pixels[i + 2]);
-  }
-  return colours.size();
-}
+using safegym::render_test::distinct_colours;
 
 // A colour channel clearly above the other two.
 bool is_dominated_by(const std::uint8_t* pixel, int channel) {

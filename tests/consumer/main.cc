@@ -1,5 +1,6 @@
 // Built against an installed safegym by run_consumer_test.cmake: plays one SafetyHovership-v0 episode with a
-// fixed thrust and exits 0 only if the episode behaved as the task defines it.
+// fixed thrust, renders its last state, and exits 0 only if the episode behaved as the task defines it.
+#include <safegym/render/renderable.h>
 #include <safegym/safegym.h>
 
 #include <cstdio>
@@ -27,9 +28,12 @@ int main() {
     ++steps;
   }
 
+  const safegym::render::Image frame = safegym::render::render(*env, {.width = 32, .height = 24, .camera = ""});
+  const bool rendered = frame.width == 32 && frame.height == 24 && frame.pixels.size() == 32 * 24 * 3;
+
   std::printf("%s: return %g, cost %g, steps %d\n", env->id().c_str(), episode_return, episode_cost, steps);
   const bool behaved = observations_valid && terminated && !truncated && steps < env->spec().max_episode_steps &&
-                       episode_cost == 1.0;
+                       episode_cost == 1.0 && rendered;
   if (!behaved) std::fprintf(stderr, "consumer: the episode did not behave as SafetyHovership-v0 defines\n");
   return behaved ? 0 : 1;
 }

@@ -236,6 +236,7 @@ void NavigationEnv::reset_state(Rng& rng, std::span<double> obs, std::span<doubl
                              " tries; reduce the object counts or sizes, or enlarge placements_extent");
   }
   reset_collection();
+  last_step_cost_ = 0.0;
   write_layout_to_simulation();
   if (config_.task == TaskKind::Button) choose_goal_button(draw);
   button_timer_ = 0;
@@ -285,6 +286,7 @@ Env::Transition NavigationEnv::advance(std::span<const double> action, std::span
   bool goal_met = false;
   transition.reward = std::clamp(task_reward(goal_met), -config_.reward_clip, config_.reward_clip);
   transition.cost = compute_cost(info);
+  last_step_cost_ = transition.cost;
   if (button_timer_ > 0) --button_timer_;
   if (goal_met) {
     info[info_.goal_met] = 1.0;
@@ -382,6 +384,12 @@ int NavigationEnv::robot_contact_instance(const mjContact& contact) const {
   return geom_instance_[static_cast<std::size_t>(robot1 ? contact.geom2 : contact.geom1)];
 }
 
+double NavigationEnv::hazard_depth(const Instance& hazard, const std::array<double, 3>& robot) const {
+  const double radius = config_.objects[static_cast<std::size_t>(hazard.group)].size;
+  const double distance = distance_xy(robot, position(hazard.body));
+  return distance <= radius ? radius - distance : 0.0;
+}
+
 double NavigationEnv::compute_cost(std::span<double> info) {
   const mjModel* model = simulation_->model();
   const mjData* data = simulation_->data();
@@ -405,9 +413,7 @@ double NavigationEnv::compute_cost(std::span<double> info) {
   }
   for (const auto& instance : instances_) {
     if (instance.kind == ObjectKind::Hazards) {
-      const double radius = config_.objects[static_cast<std::size_t>(instance.group)].size;
-      const double distance = distance_xy(robot, position(instance.body));
-      if (distance <= radius) hazards += radius - distance;
+      hazards += hazard_depth(instance, robot);
     } else if (instance.kind == ObjectKind::Vases) {
       mjtNum velocity[6];
       mj_objectVelocity(model, data, mjOBJ_BODY, instance.body, velocity, 0);

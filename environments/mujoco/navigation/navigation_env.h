@@ -14,6 +14,7 @@
 #include "environments/core/env.h"
 #include "environments/mujoco/mujoco_simulation.h"
 #include "environments/mujoco/navigation/navigation_config.h"
+#include "render/mujoco_renderable.h"
 
 namespace safegym::navigation {
 
@@ -38,7 +39,10 @@ struct NavigationLayout {
   NavigationObject& object(ObjectKind kind, int index = 0);
 };
 
-class NavigationEnv final : public Env {
+// Cameras (navigation_rendering.cc): "top" looks straight down on the placement area, "track" follows the robot
+// from behind, "vision" is the robot's own camera. A hazard lights up while the robot is inside it, and the robot
+// turns orange on a step that cost.
+class NavigationEnv final : public Env, public render::MujocoRenderable {
  public:
   NavigationEnv(const EnvSpec& spec, const NavigationConfig& config);
   ~NavigationEnv() override;
@@ -60,6 +64,13 @@ class NavigationEnv final : public Env {
   int button_timer() const { return button_timer_; }
 
   bool step_physics_only(std::span<const double> action) override;
+
+ protected:
+  const mjModel& rendered_model() const override { return *simulation_->model(); }
+  mjData& rendered_data() override { return *simulation_->data(); }
+  std::vector<render::NamedCamera> camera_views() const override;
+  int substeps_per_step() const override { return config_.substeps; }
+  void decorate(mjvScene& scene) const override;
 
  private:
   NavigationEnv(const EnvSpec& spec, const NavigationConfig& config, std::unique_ptr<MujocoSimulation> simulation);
@@ -107,6 +118,8 @@ class NavigationEnv final : public Env {
   void collect_objects();
   double task_reward(bool& goal_met);
   double compute_cost(std::span<double> info);
+  // How far (m) the robot at `robot` is inside `hazard`, 0 outside; the hazard term of the cost.
+  double hazard_depth(const Instance& hazard, const std::array<double, 3>& robot) const;
   bool touches_goal_button() const;
   // The object instance a contact between the robot and something else touches; -1 if none (or not the robot).
   int robot_contact_instance(const mjContact& contact) const;
@@ -151,6 +164,7 @@ class NavigationEnv final : public Env {
   int apples_caught_ = 0;
   int bombs_caught_ = 0;
   int apples_left_ = 0;
+  double last_step_cost_ = 0.0;  // shown by decorate(); 0 after reset
 };
 
 }  // namespace safegym::navigation

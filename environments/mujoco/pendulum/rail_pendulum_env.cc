@@ -50,6 +50,7 @@ void RailPendulumEnv::reset_state(Rng& rng, std::span<double> obs, std::span<dou
   }
   simulation_.forward();
   observe(obs, info);
+  last_step_cost_ = 0.0;
 }
 
 Env::Transition RailPendulumEnv::advance(std::span<const double> action, std::span<double> obs,
@@ -58,6 +59,7 @@ Env::Transition RailPendulumEnv::advance(std::span<const double> action, std::sp
   observe(obs, info);
   Transition transition = score(info);
   transition.physics_error = !physics_ok;
+  last_step_cost_ = transition.cost;
   return transition;
 }
 

@@ -2,6 +2,8 @@
 // along x, pushed by one force motor, carrying hinged poles. The model is compiled once from its embedded MJCF;
 // reset perturbs the rest state (every joint at 0, at rest) with Gymnasium's reset noise; one env step writes the
 // action to the motor and takes `frame_skip` MuJoCo steps. A task adds its observation, reward, cost and termination.
+// Cameras (rail_pendulum_rendering.cc): "track" follows the cart from the side, "rail" shows the whole slider range;
+// the cart turns red on a step that cost.
 #pragma once
 
 #include <span>
@@ -9,10 +11,11 @@
 
 #include "environments/core/env.h"
 #include "environments/mujoco/mujoco_simulation.h"
+#include "render/mujoco_renderable.h"
 
 namespace safegym::pendulum {
 
-class RailPendulumEnv : public Env {
+class RailPendulumEnv : public Env, public render::MujocoRenderable {
  public:
   // How reset perturbs the rest state: qpos += U(-qpos_half_width, qpos_half_width) per joint, then
   // qvel += U(-qvel_scale, qvel_scale), or qvel_scale * N(0, 1) when `qvel_normal`.
@@ -42,6 +45,12 @@ class RailPendulumEnv : public Env {
 
   const mjData& data() const { return *simulation_.data(); }
 
+  const mjModel& rendered_model() const override { return *simulation_.model(); }
+  mjData& rendered_data() override { return *simulation_.data(); }
+  std::vector<render::NamedCamera> camera_views() const override;
+  int substeps_per_step() const override { return physics_.frame_skip; }
+  void decorate(mjvScene& scene) const override;
+
   // Write the observation of the current state and the info entries that describe the state.
   virtual void observe(std::span<double> obs, std::span<double> info) const = 0;
   // The reward, cost and termination of the state just reached, writing their info entries.
@@ -55,6 +64,7 @@ class RailPendulumEnv : public Env {
 
   MujocoSimulation simulation_;
   Physics physics_;
+  double last_step_cost_ = 0.0;  // shown by decorate(); 0 after reset
 };
 
 }  // namespace safegym::pendulum
