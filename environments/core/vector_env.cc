@@ -204,7 +204,9 @@ void VectorEnv::reset_env(int i) {
 
 void VectorEnv::check_action(int i, std::span<const double> action) const {
   try {
-    envs_[i]->check_action(action);
+    // Every env has the same action space, so the first one checks all: the check pass then reads only the
+    // actions, not num_envs env objects that the step pass must bring into the cache again.
+    envs_.front()->check_action(action);
   } catch (const std::invalid_argument& error) {
     throw std::invalid_argument(where() + ": env " + std::to_string(i) + " of " + std::to_string(num_envs_) + ": " +
                                 error.what());
@@ -278,26 +280,32 @@ void VectorEnv::send(std::span<const double> actions, std::span<const int> env_i
   }
   queue_published_.store(published + env_ids.size(), std::memory_order_release);
   unreceived_ += static_cast<int>(env_ids.size());
-  pool_.start(num_threads_, drain_task_);
+  // The caller is the last of the num_threads: it steps queued envs while it waits in recv().
+  if (num_threads_ > 1) pool_.start(num_threads_ - 1, drain_task_);
 }
 
 void VectorEnv::drain_queue(void* self, int /*worker*/) {
   auto& envs = *static_cast<VectorEnv*>(self);
+  while (envs.step_queued_claim()) {
+  }
+}
+
+bool VectorEnv::step_queued_claim() {
   std::array<int, kMaxClaim> ids;
-  std::uint64_t claimed = envs.queue_claimed_.load(std::memory_order_relaxed);
+  std::uint64_t claimed = queue_claimed_.load(std::memory_order_relaxed);
   for (;;) {
-    const std::uint64_t published = envs.queue_published_.load(std::memory_order_acquire);
-    if (claimed >= published) return;
-    const int count = envs.claim_size(published - claimed);
+    const std::uint64_t published = queue_published_.load(std::memory_order_acquire);
+    if (claimed >= published) return false;
+    const int count = claim_size(published - claimed);
     // Read the ids before claiming them: while unclaimed their slots cannot be reused, but once claimed, other
     // workers may finish later slots, the caller receive and send them again and overwrite these.
-    for (int k = 0; k < count; ++k) ids[k] = envs.queue_[(claimed + k) % envs.num_envs_].load(std::memory_order_relaxed);
-    if (!envs.queue_claimed_.compare_exchange_weak(claimed, claimed + count, std::memory_order_acq_rel,
-                                                   std::memory_order_relaxed)) {
-      continue;  // `claimed` now holds the current value
+    for (int k = 0; k < count; ++k) ids[k] = queue_[(claimed + k) % num_envs_].load(std::memory_order_relaxed);
+    if (queue_claimed_.compare_exchange_weak(claimed, claimed + count, std::memory_order_acq_rel,
+                                             std::memory_order_relaxed)) {
+      step_sent_envs(std::span<const int>(ids.data(), count));
+      return true;
     }
-    envs.step_sent_envs(std::span<const int>(ids.data(), count));
-    claimed = envs.queue_claimed_.load(std::memory_order_relaxed);
+    // `claimed` now holds the current value; try again.
   }
 }
 
@@ -356,6 +364,10 @@ VectorStep VectorEnv::recv() {
   }
   Batch& out = *ring_[batches_received_ % ring_.size()];
   const auto full = static_cast<std::uint32_t>(batch_size_);
+  // Step queued envs on this thread while the batch fills, rather than spin beside the workers: on a machine with
+  // as many cores as workers, a waiting caller would otherwise take a core from them.
+  while (out.filled.load(std::memory_order_acquire) != full && step_queued_claim()) {
+  }
   spin_then_wait(out.filled, [full](std::uint32_t filled) { return filled == full; }, options_.spin);
   // No worker writes this batch again before the next one is received (see ring_).
   out.filled.store(0, std::memory_order_relaxed);

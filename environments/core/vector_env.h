@@ -144,6 +144,8 @@ class VectorEnv {
   // The most queued envs one worker claims at once in asynchronous mode.
   static constexpr int kMaxClaim = 32;
   static void drain_queue(void* self, int worker);
+  // Claim queued envs and step them; false if the queue was empty. Workers and a waiting recv() call it.
+  bool step_queued_claim();
   // How many of `queued` envs a worker claims at once.
   int claim_size(std::uint64_t queued) const;
   // Step claimed sent envs, then copy their rows into the next free rows of the recv batch ring.
