@@ -6,6 +6,9 @@
 <mujoco model="inverted_pendulum">
   <compiler angle="degree" inertiafromgeom="true"/>
   <option gravity="0 0 -9.81" integrator="RK4" timestep="0.02"/>
+  <!-- Capacity only: no geom collides and at most the joint limits are active, so a few constraint rows suffice;
+       MuJoCo's defaults would preallocate about 13 MB per env. -->
+  <size njmax="16" nconmax="4"/>
   <default>
     <joint damping="1" armature="0" limited="true"/>
     <geom contype="0" conaffinity="0" friction="1 0.1 0.1" rgba="0.7 0.7 0 1"/>
