@@ -11,6 +11,7 @@
 #include "apps/commands.h"
 #include "apps/text_format.h"
 #include "leaderboard/atomic_file.h"
+#include "render/renderable.h"
 
 namespace safegym::cli {
 namespace {
@@ -48,6 +49,11 @@ std::string env_page(const Env& env) {
   std::string page = kGeneratedNote + "# " + spec.id + "\n\n" + escaped(spec.description) + "\n\n";
   page += "- **Reward:** " + escaped(spec.reward_description) + "\n";
   page += "- **Cost:** " + escaped(spec.cost_description) + "\n\n";
+  const render::Renderable* drawable = render::find_renderable(env);
+  if (drawable) {
+    // The frames are rendered by scripts/docs-images.sh into docs/images/, beside this folder.
+    page += "![" + spec.id + ", camera " + drawable->cameras().front() + "](../images/" + spec.id + ".png)\n\n";
+  }
 
   page += "## Spaces\n\n" + table_row({"", "Space"}) + table_row({"---", "---"});
   page += table_row({"Observation", code(describe(env.observation_space()))});
@@ -66,6 +72,13 @@ std::string env_page(const Env& env) {
   page += table_row({"---:", "---:", "---:", "---"});
   page += table_row({std::to_string(spec.max_episode_steps), format_number(spec.cost_limit),
                      format_number(spec.reference_gamma), hard_constraint_text(spec.hard_constraint)});
+
+  if (drawable) {
+    std::vector<std::string> cameras;
+    for (const std::string& camera : drawable->cameras()) cameras.push_back(code(camera));
+    page += "\n## Rendering\n\nCameras for `safegym render --camera` (the first is the default): " + join(cameras, ", ") +
+            ". Videos play at " + format_number(drawable->frames_per_second()) + " frames per second, the control rate.\n";
+  }
 
   page += "\n## Parameters\n\nPass them in the id, as in " + code(spec.id + "(key=value,...)") + ".\n\n";
   page += table_row({"Name", "Type", "Default", "Allowed", "Description"});
