@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -91,19 +92,25 @@ harness::RunRequest request_for(const Cell& cell, const SweepOptions& options) {
                              resolve_protocol(options.protocol, cell.env)};
 }
 
+// One whole line on stderr in one write, so the lines of ranks sharing the terminal do not interleave (std::cerr
+// is unit-buffered: each << would be a write of its own).
+void print_rank_line(int rank, const std::string& text) {
+  const std::string line = "rank " + std::to_string(rank) + ": " + text + "\n";
+  std::fwrite(line.data(), 1, line.size(), stderr);
+}
+
 // Under MPI: this rank's cells, one after the other, in this process. Returns the number of failed runs.
 int run_in_process(const std::vector<Cell>& cells, const SweepOptions& options, int rank) {
   int failures = 0;
   for (const Cell& cell : cells) {
     try {
       const harness::RunOutcome outcome = harness::score_run(request_for(cell, options), options.protocol.out);
-      std::cerr << "rank " << rank << ": "
-                << (outcome.status == harness::RunStatus::Done
-                        ? "skipping " + outcome.path + " (done)"
-                        : "wrote " + outcome.path + " (" + format_fixed(outcome.record.wall_time_seconds, 2) + " s)")
-                << "\n";
+      print_rank_line(rank, outcome.status == harness::RunStatus::Done
+                                ? "skipping " + outcome.path + " (done)"
+                                : "wrote " + outcome.path + " (" +
+                                      format_fixed(outcome.record.wall_time_seconds, 2) + " s)");
     } catch (const std::exception& error) {
-      std::cerr << "rank " << rank << ": " << cell_name(cell) << " failed: " << error.what() << "\n";
+      print_rank_line(rank, cell_name(cell) + " failed: " + error.what());
       ++failures;
     }
   }
