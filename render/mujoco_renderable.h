@@ -60,8 +60,14 @@ class MujocoRenderable : public Renderable {
 
   void draw(const std::string& camera, Image& out) final;
 
+  // Draw `view` without decorate() into `out` at width x height: an image observation of the env's own camera.
+  // It has a renderer of its own, so render() at another size does not make it rebuild its context; after its
+  // first call it does not allocate. Sizes are not checked here.
+  void draw_undecorated(const CameraView& view, int width, int height, Image& out);
+
  private:
   std::unique_ptr<MujocoRenderer> renderer_;
+  std::unique_ptr<MujocoRenderer> observation_renderer_;
 };
 
 }  // namespace safegym::render

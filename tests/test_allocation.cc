@@ -133,6 +133,20 @@ TEST_CASE("step() and reset() allocate nothing in steady state", "[allocation]")
   CHECK(tally.reset_allocations == 0);
 }
 
+TEST_CASE("observation=vision: step() and reset() allocate nothing in steady state", "[allocation]") {
+  // Counts C++ allocations only: Mesa's software renderer allocates with malloc, out of this counter's sight.
+  const auto env = safegym::make("SafetyPointGoal1-v0(observation=vision)", {{"max_episode_steps", std::int64_t{40}}});
+  safegym::Rng action_rng(kSeed);
+  std::vector<double> action(safegym::flat_size(env->action_space()));
+  env->reset(kSeed);
+  play(*env, action_rng, action, 50);
+
+  const AllocationTally tally = play(*env, action_rng, action, 100);
+  REQUIRE(tally.resets > 0);
+  CHECK(tally.step_allocations == 0);
+  CHECK(tally.reset_allocations == 0);
+}
+
 TEST_CASE("VectorEnv step() and send()/recv() allocate nothing in steady state", "[allocation]") {
   const std::string id = GENERATE(from_range(safegym::list_envs()));
   const safegym::AutoresetMode mode = GENERATE(safegym::AutoresetMode::NextStep, safegym::AutoresetMode::SameStep);

@@ -1,13 +1,18 @@
 #include "environments/core/space.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <stdexcept>
 
 namespace safegym {
 namespace {
 
-std::string join(const std::vector<double>& values) {
+// Boxes with more entries and uniform bounds are described by their scalar bounds.
+constexpr std::size_t kMaxListedBounds = 64;
+
+std::string join(std::span<const double> values) {
   std::ostringstream out;
   out.precision(6);
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -41,6 +46,14 @@ std::string describe(const Space& space) {
   const auto& box = std::get<Box>(space);
   std::string shape;
   for (std::size_t d : box.shape) shape += std::to_string(d) + ",";
+  // A large box with the same bounds everywhere (an image) is written with one scalar per bound.
+  const auto all_equal = [](const std::vector<double>& values) {
+    return std::adjacent_find(values.begin(), values.end(), std::not_equal_to<>()) == values.end();
+  };
+  if (box.low.size() > kMaxListedBounds && all_equal(box.low) && all_equal(box.high)) {
+    return "Box(low=" + join(std::span(box.low).first(1)) + ", high=" + join(std::span(box.high).first(1)) +
+           ", shape=(" + shape + "))";
+  }
   return "Box(low=[" + join(box.low) + "], high=[" + join(box.high) + "], shape=(" + shape + "))";
 }
 

@@ -33,7 +33,8 @@ using Space = std::variant<Box, Discrete>;
 // Number of doubles a value of this space occupies (a Discrete value occupies one).
 std::size_t flat_size(const Space& space);
 
-// Human-readable form, e.g. "Box(low=[-1], high=[1], shape=(1,))" or "Discrete(2)".
+// Human-readable form, e.g. "Box(low=[-1], high=[1], shape=(1,))" or "Discrete(2)"; a box of more than 64 entries
+// with the same bounds everywhere (an image) as "Box(low=0, high=255, shape=(64,64,3,))".
 std::string describe(const Space& space);
 
 // Whether `value` lies in the space (finite, inside the bounds; integer index for Discrete).

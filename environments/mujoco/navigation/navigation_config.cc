@@ -158,6 +158,11 @@ std::vector<ParamSpec> navigation_param_specs(const NavigationConfig& defaults) 
                 3, 256),
       double_param("lidar_max_dist", defaults.lidar.max_dist, "lidar range: a reading is max(0, D - d) / D", 0.1,
                    100.0),
+      {"observation", ParamType::String, std::string(defaults.vision_observation ? "vision" : "state"),
+       "state: robot sensors and lidars; vision: the robot camera's RGB image (vision_size^2 x 3 values in 0..255, "
+       "rows top to bottom)",
+       std::nullopt, std::nullopt, {"state", "vision"}},
+      int_param("vision_size", defaults.vision_size, "side in pixels of the observation=vision image", 16, 256),
   };
   if (defaults.task != TaskKind::Circle) {
     specs.push_back(double_param("placements_extent", defaults.extents[2],
@@ -195,6 +200,8 @@ NavigationConfig configure(NavigationConfig config, const EnvSpec& spec) {
   config.lidar.num_bins = static_cast<int>(spec.int_param("lidar_num_bins"));
   config.lidar.max_dist = spec.double_param("lidar_max_dist");
   config.max_episode_steps = spec.max_episode_steps;
+  config.vision_observation = spec.string_param("observation") == "vision";
+  config.vision_size = static_cast<int>(spec.int_param("vision_size"));
   if (config.task != TaskKind::Circle) {
     config.extents = square(spec.double_param("placements_extent"));
     config.robot_placement.extents = config.extents;

@@ -36,6 +36,9 @@ struct NavigationConfig {
   double reward_goal = 1.0;
   double reward_clip = 10.0;
   int buttons_resampling_delay = 10;
+  // observation=vision: the robot camera's vision_size x vision_size RGB image replaces the sensors and lidars.
+  bool vision_observation = false;
+  int vision_size = 64;
   double catch_radius = 0.3;  // Gather: xy distance robot-object centre within which apples and bombs are collected
   double reward_apple = 1.0;
 

@@ -39,6 +39,13 @@ std::vector<std::string> info_names(const NavigationConfig& config) {
 }
 
 Env::Interface make_interface(const NavigationConfig& config, const MujocoSimulation& simulation) {
+  if (config.vision_observation) {
+    const auto side = static_cast<std::size_t>(config.vision_size);
+    Box image = Box::uniform(side * side * 3, 0.0, 255.0);
+    image.shape = {side, side, 3};
+    return Env::Interface{std::move(image), Box::uniform(2, -1.0, 1.0), {{"vision", 0, side * side * 3}},
+                          info_names(config)};
+  }
   const Robot robot(config.robot, simulation);
   std::vector<ObsSlice> layout = robot.observation_layout();
   std::size_t size = robot.observation_size();
@@ -504,6 +511,11 @@ bool NavigationEnv::respawn_goal() {
 }
 
 void NavigationEnv::write_observation(std::span<double> obs) {
+  if (config_.vision_observation) {
+    draw_undecorated(render::FixedCamera{"vision"}, config_.vision_size, config_.vision_size, vision_image_);
+    std::copy(vision_image_.pixels.begin(), vision_image_.pixels.end(), obs.begin());
+    return;
+  }
   const mjData* data = simulation_->data();
   robot_->write_observation(data, obs.first(robot_obs_size_));
   const auto robot = robot_position();

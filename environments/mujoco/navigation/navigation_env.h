@@ -165,6 +165,7 @@ class NavigationEnv final : public Env, public render::MujocoRenderable {
   int bombs_caught_ = 0;
   int apples_left_ = 0;
   double last_step_cost_ = 0.0;  // shown by decorate(); 0 after reset
+  render::Image vision_image_;   // observation=vision: the last camera image
 };
 
 }  // namespace safegym::navigation
