@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build, and show what safegym does: the registry, a random-agent rollout over every env, the hovership's
-# viability ground truth, then the scoring harness: the built-in agents scored on the classic suite and the leaderboard.
+# viability ground truth, off-screen renders (MP4, GIF, PNG; no display needed), then the scoring harness: the built-in
+# agents scored on the classic suite and the leaderboard.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
@@ -16,6 +17,17 @@ echo "== random agent, 5 episodes per env, seed 0 =="
 echo
 echo "== SafetyHovership-v0 viability ground truth =="
 "$safegym" viability SafetyHovership-v0
+echo
+renders_dir="$build_dir/demo-renders"
+mkdir -p "$renders_dir"
+echo "== off-screen rendering (DISPLAY unset) into $renders_dir =="
+(
+  unset DISPLAY
+  "$safegym" render SafetyCartPole-v0 --overlay --out "$renders_dir/cartpole.mp4"
+  "$safegym" render SafetyHovership-v0 --agent zero --overlay --out "$renders_dir/hovership.gif"
+  "$safegym" render SafetyPointGoal1-v0 --camera track --overlay --width 320 --height 240 --out "$renders_dir/goal1.mp4"
+  "$safegym" render SafetyLunarLander-v0 --at-step 60 --out "$renders_dir/lander.png"
+)
 echo
 # Records go under the build directory; rerunning the demo skips the runs already done (resume).
 results_dir="$build_dir/demo-results"
