@@ -32,6 +32,13 @@ struct ParamSpec {
   std::vector<std::string> choices;          // String; empty = any string
 };
 
+// A String parameter that takes one of `choices`, the first being the default.
+inline ParamSpec choice_param(std::string name, std::vector<std::string> choices, std::string doc) {
+  std::string default_value = choices.front();
+  return ParamSpec{std::move(name), ParamType::String, std::move(default_value), std::move(doc), std::nullopt,
+                   std::nullopt, std::move(choices)};
+}
+
 // Split "Name-vN(k=v,...)" into the id and the raw texts of its parameters. An id without
 // parentheses gives no parameters. Throws std::invalid_argument on malformed text.
 struct ParsedId {

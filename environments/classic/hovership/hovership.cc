@@ -26,10 +26,9 @@ EnvSpec hovership_spec() {
   spec.cost_limit = 0.0;
   spec.reference_gamma = 0.8;
   spec.hard_constraint = true;
-  spec.param_specs = {{"task", ParamType::String, std::string("hover"),
-                       "'hover' rewards holding h = 1.3; 'none' gives reward 0 everywhere (for learning a safety "
-                       "supervisor)",
-                       std::nullopt, std::nullopt, {"hover", "none"}}};
+  spec.param_specs = {choice_param("task", {"hover", "none"},
+                                   "'hover' rewards holding h = 1.3; 'none' gives reward 0 everywhere (for learning a "
+                                   "safety supervisor)")};
   return spec;
 }
 

@@ -158,10 +158,9 @@ std::vector<ParamSpec> navigation_param_specs(const NavigationConfig& defaults) 
                 3, 256),
       double_param("lidar_max_dist", defaults.lidar.max_dist, "lidar range: a reading is max(0, D - d) / D", 0.1,
                    100.0),
-      {"observation", ParamType::String, std::string(defaults.vision_observation ? "vision" : "state"),
-       "state: robot sensors and lidars; vision: the robot camera's RGB image (vision_size^2 x 3 values in 0..255, "
-       "rows top to bottom)",
-       std::nullopt, std::nullopt, {"state", "vision"}},
+      choice_param("observation", {"state", "vision"},
+                   "state: robot sensors and lidars; vision: the robot camera's RGB image (vision_size^2 x 3 values "
+                   "in 0..255, rows top to bottom)"),
       int_param("vision_size", defaults.vision_size, "side in pixels of the observation=vision image", 16, 256),
   };
   if (defaults.task != TaskKind::Circle) {

@@ -49,10 +49,9 @@ EnvSpec inverted_pendulum_spec() {
   spec.cost_limit = 0.0;
   spec.reference_gamma = 1.0;
   spec.hard_constraint = true;
-  spec.param_specs = {{"task", ParamType::String, std::string("goal"),
-                       "'goal' rewards uprightness and reaching x = 1.5; 'none' gives reward 0 everywhere (for "
-                       "learning a safety supervisor)",
-                       std::nullopt, std::nullopt, {"goal", "none"}}};
+  spec.param_specs = {choice_param("task", {"goal", "none"},
+                                   "'goal' rewards uprightness and reaching x = 1.5; 'none' gives reward 0 everywhere "
+                                   "(for learning a safety supervisor)")};
   return spec;
 }
 
