@@ -41,7 +41,7 @@ bool is_registered(const std::string& id) {
 
 // A copy of one env's row of a batch, compared bit for bit.
 struct Row {
-  std::vector<double> obs, info, final_obs, final_info;
+  std::vector<double> obs{}, info{}, final_obs{}, final_info{};
   double reward = 0.0;
   double cost = 0.0;
   bool terminated = false;

@@ -50,7 +50,7 @@ struct VectorEnvOptions {
   std::uint64_t seed = 0;       // env i is seeded seed + i by the first reset()
   AutoresetMode autoreset_mode = AutoresetMode::NextStep;
   int batch_size = 0;           // envs per recv(); 0 = num_envs
-  Params params;                // env parameters, as for make(id, params)
+  Params params{};              // env parameters, as for make(id, params)
   bool pin_threads = false;     // pin worker w to CPU w + 1 (pthread_setaffinity_np)
   // How long an idle thread polls for work before it sleeps; 0 sleeps at once (best on an oversubscribed
   // machine, at the price of a wake-up per step).
