@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include <safegym/safegym.h>
@@ -69,4 +71,30 @@ TEST_CASE("observation takes state or vision, and vision_size is bounded") {
                     Catch::Contains("observation") && Catch::Contains("vision"));
   CHECK_THROWS_WITH(safegym::make("SafetyPointGoal1-v0(observation=vision,vision_size=8)"),
                     Catch::Contains("vision_size"));
+}
+
+TEST_CASE("observation=vision in a VectorEnv on 2 threads equals envs stepped one by one") {
+  // Each env renders in the worker thread that steps it, with its own context.
+  const std::string id = "SafetyPointGoal1-v0(observation=vision,vision_size=32)";
+  constexpr int kNumEnvs = 4;
+  safegym::VectorEnv batch(id, kNumEnvs, {.num_threads = 2, .seed = 3});
+  std::vector<std::unique_ptr<safegym::Env>> single;
+  for (int i = 0; i < kNumEnvs; ++i) {
+    single.push_back(safegym::make(id));
+    single.back()->reset(3 + i);
+  }
+  batch.reset();
+  safegym::Rng actions(5);
+  std::vector<double> action(kNumEnvs * 2);
+  for (int t = 0; t < 15; ++t) {
+    for (int i = 0; i < kNumEnvs; ++i) {
+      safegym::sample(batch.action_space(), actions, std::span(action).subspan(i * 2, 2));
+    }
+    const safegym::VectorStep step = batch.step(action);
+    for (int i = 0; i < kNumEnvs; ++i) {
+      const safegym::Step expected = single[i]->step(std::span<const double>(action).subspan(i * 2, 2));
+      REQUIRE(copy(step.obs.subspan(i * batch.obs_dim(), batch.obs_dim())) == copy(expected.obs));
+      REQUIRE(step.cost[i] == expected.cost);
+    }
+  }
 }
