@@ -76,8 +76,9 @@ std::string env_page(const Env& env) {
   if (drawable) {
     std::vector<std::string> cameras;
     for (const std::string& camera : drawable->cameras()) cameras.push_back(code(camera));
-    page += "\n## Rendering\n\nCameras for `safegym render --camera` (the first is the default): " + join(cameras, ", ") +
-            ". Videos play at " + format_number(drawable->frames_per_second()) + " frames per second, the control rate.\n";
+    page += "\n## Rendering\n\nCameras for `safegym render --camera` (the first is the default): " +
+            join(cameras, ", ") + ". Videos play at " + format_number(drawable->frames_per_second()) +
+            " frames per second, the control rate.\n";
   }
 
   page += "\n## Parameters\n\nPass them in the id, as in " + code(spec.id + "(key=value,...)") + ".\n\n";

@@ -299,7 +299,9 @@ bool VectorEnv::step_queued_claim() {
     const int count = claim_size(published - claimed);
     // Read the ids before claiming them: while unclaimed their slots cannot be reused, but once claimed, other
     // workers may finish later slots, the caller receive and send them again and overwrite these.
-    for (int k = 0; k < count; ++k) ids[k] = queue_[(claimed + k) % num_envs_].load(std::memory_order_relaxed);
+    for (int k = 0; k < count; ++k) {
+      ids[k] = queue_[(claimed + k) % num_envs_].load(std::memory_order_relaxed);
+    }
     if (queue_claimed_.compare_exchange_weak(claimed, claimed + count, std::memory_order_acq_rel,
                                              std::memory_order_relaxed)) {
       step_sent_envs(std::span<const int>(ids.data(), count));
