@@ -27,7 +27,9 @@ void MujocoRenderable::draw(const std::string& camera, Image& out) {
 }
 
 void MujocoRenderable::draw_undecorated(const CameraView& view, int width, int height, Image& out) {
-  if (!observation_renderer_) observation_renderer_ = std::make_unique<MujocoRenderer>(rendered_model());
+  if (!observation_renderer_) {
+    observation_renderer_ = std::make_unique<MujocoRenderer>(rendered_model(), EdgeQuality::NoMultisampling);
+  }
   observation_renderer_->render(rendered_data(), view, width, height, out);
 }
 

@@ -111,7 +111,7 @@ void set_geom_rgba(mjvScene& scene, int geom_id, const std::array<float, 4>& rgb
   }
 }
 
-MujocoRenderer::MujocoRenderer(const mjModel& model) : model_(model) {
+MujocoRenderer::MujocoRenderer(const mjModel& model, EdgeQuality edges) : model_(model), edges_(edges) {
   mjv_defaultOption(&options_);
   mjv_defaultPerturb(&no_perturbation_);
   mjv_defaultScene(&scene_);
@@ -161,6 +161,7 @@ void MujocoRenderer::prepare_gl(int width, int height) {
   mjModel sized_model = model_;
   sized_model.vis.global.offwidth = width;
   sized_model.vis.global.offheight = height;
+  if (edges_ == EdgeQuality::NoMultisampling) sized_model.vis.quality.offsamples = 0;
   sized_model.vis.quality.shadowsize =
       std::min(model_.vis.quality.shadowsize, kShadowMapSidePerImagePixel * std::max(width, height));
 

@@ -52,11 +52,15 @@ using SceneDecorator = std::function<void(mjvScene&)>;
 // Give every scene geom drawn for model geom `geom_id` the colour `rgba` (a hazard that lights up, say).
 void set_geom_rgba(mjvScene& scene, int geom_id, const std::array<float, 4>& rgba);
 
+// How edges are drawn: with the model's multisampling (vis.quality.offsamples, 4 by default), or without it, which
+// halves the cost of a software-rendered frame (image observations, where speed matters more than smooth edges).
+enum class EdgeQuality { ModelMultisampling, NoMultisampling };
+
 class MujocoRenderer {
  public:
   // Creates the GL context; the model's meshes and textures are uploaded on the first render. Throws
   // std::runtime_error if no off-screen GL context can be made.
-  explicit MujocoRenderer(const mjModel& model);
+  explicit MujocoRenderer(const mjModel& model, EdgeQuality edges = EdgeQuality::ModelMultisampling);
   ~MujocoRenderer();
   MujocoRenderer(const MujocoRenderer&) = delete;
   MujocoRenderer& operator=(const MujocoRenderer&) = delete;
@@ -78,6 +82,7 @@ class MujocoRenderer {
   mjvScene scene_;
   mjrContext context_;
   bool has_context_ = false;  // context_ holds GL resources (made on the first render)
+  EdgeQuality edges_;
 };
 
 }  // namespace safegym::render
