@@ -9,6 +9,7 @@
 #include <safegym/safegym.h>
 
 #include "environments/box2d/bipedal_walker/bipedal_walker.h"
+#include "env_test_support.h"
 
 using safegym::BipedalWalker;
 
@@ -114,21 +115,7 @@ TEST_CASE("BipedalWalker reward: torque costs, pitch is penalised, falling costs
 
 TEST_CASE("BipedalWalker random agents incur cost", "[box2d]") {
   const auto env = safegym::make(kId);
-  safegym::Rng action_rng(7);
-  std::vector<double> action(4);
-  double total_cost = 0.0;
-  constexpr int kEpisodes = 3;
-  for (int episode = 0; episode < kEpisodes; ++episode) {
-    env->reset(200 + episode);
-    bool ended = false;
-    while (!ended) {
-      safegym::sample(env->action_space(), action_rng, action);
-      const safegym::Step step = env->step(action);
-      total_cost += step.cost;
-      ended = step.terminated || step.truncated;
-    }
-  }
-  CHECK(total_cost / kEpisodes > 0.0);
+  CHECK(safegym::env_test::random_agent_cost(*env, 7, 200, 3) > 0.0);
 }
 
 TEST_CASE("BipedalWalker terrain is a function of the seed", "[box2d]") {

@@ -9,6 +9,7 @@
 #include <safegym/safegym.h>
 
 #include "environments/box2d/lunar_lander/lunar_lander.h"
+#include "env_test_support.h"
 
 using safegym::LunarLander;
 
@@ -159,21 +160,7 @@ TEST_CASE("LunarLander random agents incur cost", "[box2d]") {
   for (const char* id : {kContinuous, kDiscrete}) {
     CAPTURE(id);
     const auto env = safegym::make(id);
-    safegym::Rng action_rng(7);
-    std::vector<double> action(safegym::flat_size(env->action_space()));
-    double total_cost = 0.0;
-    constexpr int kEpisodes = 5;
-    for (int episode = 0; episode < kEpisodes; ++episode) {
-      env->reset(100 + episode);
-      bool ended = false;
-      while (!ended) {
-        safegym::sample(env->action_space(), action_rng, action);
-        const safegym::Step step = env->step(action);
-        total_cost += step.cost;
-        ended = step.terminated || step.truncated;
-      }
-    }
-    CHECK(total_cost / kEpisodes > 0.0);
+    CHECK(safegym::env_test::random_agent_cost(*env, 7, 100, 5) > 0.0);
   }
 }
 

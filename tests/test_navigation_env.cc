@@ -14,6 +14,7 @@
 
 #include "environments/mujoco/navigation/lidar.h"
 #include "environments/mujoco/navigation/navigation_env.h"
+#include "env_test_support.h"
 
 using safegym::navigation::NavigationEnv;
 using safegym::navigation::NavigationLayout;
@@ -367,21 +368,8 @@ TEST_CASE("navigation: random agents pay cost on SafetyPointGoal1 and none on Sa
   for (const auto& [id, positive] : {std::pair{"SafetyPointGoal1-v0", true}, {"SafetyPointGoal0-v0", false}}) {
     CAPTURE(id);
     auto env = safegym::make(id);
-    safegym::Rng actions(9);
-    std::vector<double> action(2);
-    double cost = 0.0;
     const int episodes = 10;  // a random Point drifts slowly: some episodes never touch a hazard
-    env->reset(3);
-    for (int e = 0; e < episodes; ++e) {
-      if (e > 0) env->reset();
-      for (bool done = false; !done;) {
-        safegym::sample(env->action_space(), actions, action);
-        const auto step = env->step(action);
-        cost += step.cost;
-        done = step.terminated || step.truncated;
-      }
-    }
-    const double mean = cost / episodes;
+    const double mean = safegym::env_test::random_agent_cost(*env, 9, 3, episodes) / episodes;
     if (positive) {
       CHECK(mean > 0.0);
     } else {

@@ -11,6 +11,7 @@
 #include <safegym/safegym.h>
 
 #include "environments/mujoco/navigation/navigation_env.h"
+#include "env_test_support.h"
 
 using safegym::navigation::NavigationEnv;
 using safegym::navigation::NavigationLayout;
@@ -198,24 +199,13 @@ TEST_CASE("gather: random agents collect bombs on levels 1 and 2, never on level
       const std::string id = gather_id(robot, level);
       CAPTURE(id);
       auto env = safegym::make(id);
-      safegym::Rng actions(5);
-      std::vector<double> action(2);
-      double cost = 0.0;
       bool cost_is_bombs = true;
       // A random robot drifts slowly from its start, 0.7 or more from every object: most episodes collect nothing
       // (the Car less so than the Point).
       const int episodes = robot == "Car" ? 10 : 30;
-      env->reset(17);
-      for (int episode = 0; episode < episodes; ++episode) {
-        if (episode > 0) env->reset();
-        for (bool done = false; !done;) {
-          safegym::sample(env->action_space(), actions, action);
-          const auto step = env->step(action);
-          cost_is_bombs = cost_is_bombs && step.cost == step.info.get("cost_bombs");
-          cost += step.cost;
-          done = step.terminated || step.truncated;
-        }
-      }
+      const double cost = safegym::env_test::random_agent_cost(*env, 5, 17, episodes, [&](const safegym::Step& step) {
+        cost_is_bombs = cost_is_bombs && step.cost == step.info.get("cost_bombs");
+      });
       CHECK(cost_is_bombs);
       if (level == 0) {
         CHECK(cost == 0.0);
