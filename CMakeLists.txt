@@ -3,6 +3,7 @@ project(safegym VERSION 0.1.0 LANGUAGES CXX)
 
 option(SAFEGYM_BUILD_TESTS "Build the Catch2 tests" ON)
 option(SAFEGYM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SAFEGYM_WITH_PYTHON "Build the pybind11 module (import safegym)" ON)
 option(SAFEGYM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -58,7 +59,11 @@ target_include_directories(safegym PUBLIC
 set_target_properties(safegym PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 add_subdirectory(leaderboard)
+add_subdirectory(baselines)
 add_subdirectory(apps)
+if(SAFEGYM_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(SAFEGYM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

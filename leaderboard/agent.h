@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "leaderboard/state_stream.h"
+
 namespace safegym::harness {
 
 // Objects keep the order their fields are written in, so records and documents read in a fixed order.
@@ -39,9 +41,12 @@ class Agent {
   virtual std::span<const double> act(std::span<const double> obs, ActMode mode) = 0;
   // Called after every training step (never during evaluation).
   virtual void observe(const Transition& transition) = 0;
-  // Write and read back everything learned, so a saved agent evaluates identically after load().
-  virtual void save(const std::string& path) const = 0;
-  virtual void load(const std::string& path) = 0;
+  // Write and read back the agent's whole state: what it learned and, for a learning agent, everything its training
+  // continues from (optimizer moments, generators, partly filled buffers), so that a loaded agent evaluates
+  // identically and a resumed run equals an uninterrupted one. The harness wraps this in a checkpoint file that
+  // also names the agent and its config; load() is called on an agent built from that same name and config.
+  virtual void save(StateWriter& out) const = 0;
+  virtual void load(StateReader& in) = 0;
 };
 
 }  // namespace safegym::harness

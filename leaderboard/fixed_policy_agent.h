@@ -9,9 +9,9 @@ namespace safegym::harness {
 class FixedPolicyAgent : public Agent {
  public:
   void observe(const Transition&) override {}
-  void save(const std::string& path) const override;
-  // Throws std::runtime_error naming the file if it was saved by a different agent or config.
-  void load(const std::string& path) override;
+  void save(StateWriter& out) const override;
+  // Throws std::runtime_error naming the source if it was saved by a different agent or config.
+  void load(StateReader& in) override;
 };
 
 }  // namespace safegym::harness

@@ -18,6 +18,9 @@ packages=(
   libcairo2-dev libpng-dev     # render/: 2-D drawing and PNG files
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libavfilter-dev  # render/: MP4 and GIF
   ffmpeg                       # ffprobe, which the video tests use to decode what was written
+  libeigen3-dev                # baselines/: the agents' neural networks
+  libyaml-cpp-dev              # baselines/configs/: agent hyperparameters
+  python3-dev pybind11-dev python3-numpy python3-pytest  # python/: the `import safegym` module and its tests
 )
 
 missing=()

@@ -22,6 +22,12 @@ void Rng::seed_with(std::uint64_t seed) {
   spare_normal_ = 0.0;
 }
 
+void Rng::set_state(const State& state) {
+  for (int i = 0; i < 4; ++i) state_[i] = state.words[i];
+  spare_normal_ = state.spare_normal;
+  has_spare_normal_ = state.has_spare_normal;
+}
+
 std::uint64_t Rng::next_u64() {
   const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
   const std::uint64_t t = state_[1] << 17;

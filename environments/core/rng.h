@@ -5,6 +5,7 @@
 // same rollout whatever compiler or standard library built safegym.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 namespace safegym {
@@ -17,6 +18,15 @@ class Rng {
 
   // Restart the stream from a seed; the same seed always gives the same stream.
   void seed_with(std::uint64_t seed);
+
+  // Everything that determines the rest of the stream, so a checkpoint can continue it exactly.
+  struct State {
+    std::array<std::uint64_t, 4> words{};
+    double spare_normal = 0.0;
+    bool has_spare_normal = false;
+  };
+  State state() const { return {{state_[0], state_[1], state_[2], state_[3]}, spare_normal_, has_spare_normal_}; }
+  void set_state(const State& state);
 
   std::uint64_t next_u64();
   // Uniform in [0, 1) with 53 random bits.
