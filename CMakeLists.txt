@@ -25,13 +25,14 @@ include(GNUInstallDirs)
 # by the linker.
 file(GLOB_RECURSE SAFEGYM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/environments/*.cc
   ${PROJECT_SOURCE_DIR}/render/*.cc)
-# assets/**/*.xml are embedded as string literals (cmake/embed_assets.cmake), regenerated when an asset changes.
+# assets/**/*.xml are embedded as string literals (cmake/embed_text_files.cmake), regenerated when an asset changes.
 file(GLOB_RECURSE SAFEGYM_ASSETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.xml)
 set(SAFEGYM_EMBEDDED_ASSETS ${PROJECT_BINARY_DIR}/generated/embedded_assets.cc)
 add_custom_command(OUTPUT ${SAFEGYM_EMBEDDED_ASSETS}
-  COMMAND ${CMAKE_COMMAND} -DASSETS_DIR=${PROJECT_SOURCE_DIR}/assets -DOUTPUT=${SAFEGYM_EMBEDDED_ASSETS}
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
-  DEPENDS ${SAFEGYM_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_assets.cmake
+  COMMAND ${CMAKE_COMMAND} -DINPUT_DIR=${PROJECT_SOURCE_DIR}/assets -DPATTERN=*.xml -DOUTPUT=${SAFEGYM_EMBEDDED_ASSETS}
+          -DHEADER=environments/mujoco/embedded_assets.h -DNAMESPACE=safegym -DFUNCTION=embedded_asset_files
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
+  DEPENDS ${SAFEGYM_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
   COMMENT "Embedding assets/")
 find_package(mujoco REQUIRED)
 # Debian's libmujoco-dev exports /usr/include/libqhull_r/ (a build-time path of MuJoCo itself, absent unless

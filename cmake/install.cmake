@@ -22,3 +22,11 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/safegymConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/safegymConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/safegymConfig.cmake ${PROJECT_BINARY_DIR}/safegymConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/safegym)
+
+# The Python package (python/CMakeLists.txt): import it with PYTHONPATH=<prefix>/${SAFEGYM_PYTHON_INSTALL_DIR}
+# (Debian's python3 searches /usr/lib/python3/dist-packages already).
+if(SAFEGYM_WITH_PYTHON)
+  install(TARGETS safegym_python LIBRARY DESTINATION ${SAFEGYM_PYTHON_INSTALL_DIR}/safegym)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/safegym/ DESTINATION ${SAFEGYM_PYTHON_INSTALL_DIR}/safegym
+    FILES_MATCHING PATTERN "*.py")
+endif()
