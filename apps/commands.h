@@ -26,6 +26,8 @@ void add_leaderboard_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_render_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
 
 // What `safegym leaderboard` does, also the last step of `sweep`: read the records under `results_dir`, write the
 // files into `out_dir` (empty: <results_dir>/leaderboard), print the markdown (or the JSON) on stdout. Returns the

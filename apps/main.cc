@@ -1,6 +1,6 @@
 // `safegym`: list, inspect, roll out and document the registered environments, export the hovership's
-// viability ground truth, and score agents (score, sweep, leaderboard). Errors are one line on stderr; exit code 2
-// for usage errors, 1 for runtime errors.
+// viability ground truth, score agents (score, sweep, leaderboard), and train and evaluate them (train, evaluate).
+// Errors are one line on stderr; exit code 2 for usage errors, 1 for runtime errors.
 #include <algorithm>
 #include <exception>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.h"
+#include "baselines/register_baselines.h"
 
 namespace {
 
@@ -31,6 +32,8 @@ std::string help_hint(const CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before the commands are added: `score --agent` lists the registered agents.
+  safegym::baselines::register_baseline_agents();
   CLI::App app{"safegym: safe-RL benchmark environments (constrained MDPs: every step returns a reward and a "
                "separate safety cost).",
                "safegym"};
@@ -45,6 +48,8 @@ int main(int argc, char** argv) {
   safegym::cli::add_sweep_command(app);
   safegym::cli::add_bench_command(app);
   safegym::cli::add_render_command(app);
+  safegym::cli::add_train_command(app);
+  safegym::cli::add_evaluate_command(app);
   // After the subcommands, which would otherwise inherit it.
   app.footer(
       "Examples:\n"
@@ -58,6 +63,8 @@ int main(int argc, char** argv) {
       "  safegym leaderboard --results results\n"
       "  safegym sweep --agents random,zero --envs SafetyCartPole-v0,SafetyHovership-v0 --jobs 2\n"
       "  safegym bench --ids SafetyCartPole-v0 --json\n"
+      "  safegym train ppo_lag SafetyCartPole-v0 --steps 200000 --set actor_lr=1e-3\n"
+      "  safegym evaluate --checkpoint runs/ppo_lag/SafetyCartPole-v0/seed0/checkpoint.sgckpt\n"
       "JSON output (--json) is one document on stdout; fields are documented in docs/cli.md.");
 
   try {

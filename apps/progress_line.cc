@@ -22,8 +22,12 @@ double mean_of(const harness::Evaluation& evaluation, bool cost) {
 
 }  // namespace
 
-ProgressLine::ProgressLine(std::string label)
-    : label_(std::move(label)), terminal_(::isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_print_(start_) {}
+ProgressLine::ProgressLine(std::string label, long long first_step)
+    : label_(std::move(label)),
+      first_step_(first_step),
+      terminal_(::isatty(STDERR_FILENO) == 1),
+      start_(Clock::now()),
+      last_print_(start_) {}
 
 ProgressLine::~ProgressLine() {
   if (showing_) std::cerr << "\n";
@@ -35,7 +39,7 @@ void ProgressLine::update(const harness::Progress& progress) {
   last_print_ = now;
 
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = elapsed > 0.0 ? static_cast<double>(progress.step) / elapsed : 0.0;
+  const double rate = elapsed > 0.0 ? static_cast<double>(progress.step - first_step_) / elapsed : 0.0;
   std::string line = label_ + ": " + std::to_string(progress.step) + "/" + std::to_string(progress.total_steps) +
                      " steps, " + format_fixed(rate, 0) + " steps/s";
   if (rate > 0.0)

@@ -1,4 +1,4 @@
-// The progress line `score` keeps on stderr while a run trains: steps, steps/s, ETA and the last evaluation.
+// The progress line `score` and `train` keep on stderr while a run trains: steps, steps/s, ETA and the last evaluation.
 // On a terminal it is rewritten in place (\r) at most 10 times a second; otherwise (a log file, a pipe) a line
 // is printed every 5 seconds, so logs stay short.
 #pragma once
@@ -12,7 +12,8 @@ namespace safegym::cli {
 
 class ProgressLine {
  public:
-  explicit ProgressLine(std::string label);
+  // `first_step`: where a resumed run starts, so steps/s and the ETA count only this process's steps.
+  explicit ProgressLine(std::string label, long long first_step = 0);
   ~ProgressLine();  // ends the in-place line, if one is showing
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
@@ -21,6 +22,7 @@ class ProgressLine {
 
  private:
   std::string label_;
+  long long first_step_;
   bool terminal_;
   bool showing_ = false;
   std::chrono::steady_clock::time_point start_;

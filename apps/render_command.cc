@@ -1,5 +1,6 @@
 // `safegym render ID [--agent A] [--episodes N] [--seed S] [--width W] [--height H] [--camera C] [--overlay]
-//  [--at-step K] --out FILE`: play episodes with an agent and write what the env draws, off-screen.
+//  [--at-step K] --out FILE`: play episodes with an agent (or a checkpoint's policy: --agent checkpoint:FILE) and
+//  write what the env draws, off-screen.
 //   FILE.png     one frame: the state after reset, or after K steps with --at-step K
 //   DIR/         (a path ending in / or an existing folder) every frame as DIR/000000.png, 000001.png, ...
 //   FILE.mp4     H.264 video, FILE.gif animated GIF, at the env's control rate
@@ -18,6 +19,7 @@
 
 #include "apps/commands.h"
 #include "leaderboard/agent_registry.h"
+#include "leaderboard/checkpoint.h"
 #include "render/overlay.h"
 #include "render/png_writer.h"
 #include "render/renderable.h"
@@ -36,6 +38,20 @@ struct RenderCommandOptions {
   int at_step = 0;
   std::string out;
 };
+
+constexpr std::string_view kCheckpointAgentPrefix = "checkpoint:";
+
+// `--agent NAME`, or `--agent checkpoint:FILE`: the policy saved by `safegym train`, for the env it was trained on.
+std::unique_ptr<harness::Agent> render_agent(const std::string& agent, const Env& env, std::uint64_t seed) {
+  if (!agent.starts_with(kCheckpointAgentPrefix)) return harness::make_agent(agent, env, seed);
+  harness::LoadedCheckpoint loaded = harness::read_checkpoint(agent.substr(kCheckpointAgentPrefix.size()));
+  const std::string trained_on = make(loaded.checkpoint.run.env_id)->spec().full_id();
+  if (trained_on != env.spec().full_id()) {
+    throw UsageError("render: " + agent + " was trained on " + trained_on + ", not " + env.spec().full_id() +
+                     "; render that env");
+  }
+  return std::move(loaded.agent);
+}
 
 enum class OutputKind { SinglePng, PngFolder, Video };
 
@@ -69,7 +85,7 @@ class FramePlayer {
   explicit FramePlayer(const RenderCommandOptions& options)
       : options_(options),
         env_(make(options.id)),
-        agent_(harness::make_agent(options.agent, *env_, options.seed)),
+        agent_(render_agent(options.agent, *env_, options.seed)),
         drawable_(render::renderable(*env_)) {}
 
   const Env& env() const { return *env_; }
@@ -175,7 +191,9 @@ void add_render_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render episodes off-screen to PNG, MP4 or GIF");
   command->add_option("id", options->id, "Environment id, e.g. SafetyCartPole-v0 or SafetyHovership-v0(task=none)")
       ->required();
-  command->add_option("--agent", options->agent, "Who acts: random, zero, or another agent `score` knows")
+  command
+      ->add_option("--agent", options->agent,
+                   "Who acts: random, zero, another agent `score` knows, or checkpoint:FILE (a `train` checkpoint)")
       ->capture_default_str();
   command->add_option("--episodes", options->episodes, "Episodes to play (videos and PNG folders)")
       ->check(CLI::Range(1, 1000))

@@ -1,6 +1,7 @@
 // `safegym score --agent NAME --env ID [--seeds 0-4] [--steps N] [--eval-every E] [--eval-episodes K]
-// [--cost-limit D] [--out DIR] [--json]`: run the scoring protocol for each seed, write one record per run, and report
-// per-seed and aggregate metrics. Runs whose record is already done are skipped, so an interrupted score resumes.
+// [--cost-limit D] [--config FILE] [--set k=v ...] [--out DIR] [--json]`: run the scoring protocol for each seed,
+// write one record per run, and report per-seed and aggregate metrics. Runs whose record is already done are
+// skipped, so an interrupted score resumes.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include <safegym/safegym.h>
 
+#include "apps/agent_config_flags.h"
 #include "apps/commands.h"
 #include "apps/progress_line.h"
 #include "apps/protocol_options.h"
@@ -25,6 +27,7 @@ struct ScoreOptions {
   std::string agent;
   std::string env;
   ProtocolOptions protocol;
+  AgentConfigFlags config;
   std::string reference_dir = SAFEGYM_REFERENCE_DIR;
   bool json = false;
   bool quiet = false;
@@ -91,7 +94,8 @@ harness::Json report_json(const harness::EnvLeaderboard& board, const std::vecto
 
 void run(const ScoreOptions& options) {
   const std::vector<std::uint64_t> seeds = parse_seed_list(options.protocol.seeds);
-  const harness::Json agent_config = parsed_agent_config(options.protocol);
+  const harness::Json agent_config =
+      resolve_agent_config(options.agent, options.config, parsed_agent_config(options.protocol));
   const harness::Protocol protocol = resolve_protocol(options.protocol, options.env);
   std::vector<harness::RunOutcome> outcomes;
   std::vector<harness::RunRecord> records;
@@ -133,6 +137,7 @@ void add_score_command(CLI::App& app) {
       ->check(CLI::IsMember(harness::agent_names()));
   command->add_option("--env", options->env, "Env id, optionally with parameters")->required();
   add_protocol_options(*command, options->protocol);
+  add_agent_config_flags(*command, options->config);
   command->add_option("--reference", options->reference_dir, "Directory of reference results for normalisation")
       ->capture_default_str();
   command->add_flag("--json", options->json, "Print one JSON document (per-seed and aggregate metrics)");

@@ -42,12 +42,14 @@ void register_agent(const std::string& name, AgentFactory factory) {
   }
 }
 
-std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed, const Json& config) {
+std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed, const Json& config,
+                                  long long budget_steps) {
   const auto found = registry().find(name);
   if (found == registry().end()) {
     throw std::invalid_argument("unknown agent '" + name + "' (registered: " + joined_names() + ")");
   }
-  return found->second(AgentContext{env.spec(), env.observation_space(), env.action_space(), seed, config});
+  return found->second(
+      AgentContext{env.spec(), env.observation_space(), env.action_space(), seed, config, budget_steps});
 }
 
 std::vector<std::string> agent_names() {

@@ -14,14 +14,16 @@
 
 namespace safegym::harness {
 
-// What an agent is built from: the env it will act in (its spec and spaces), the run's seed, and its config
-// (hyperparameters; an empty object means the agent's defaults).
+// What an agent is built from: the env it will act in (its spec and spaces), the run's seed, its config
+// (hyperparameters; an empty object means the agent's defaults) and the training budget it will get (so it can decay
+// its learning rate over the run; 0 when it is only evaluated).
 struct AgentContext {
   const EnvSpec& spec;
   const Space& observation_space;
   const Space& action_space;
   std::uint64_t seed = 0;
   const Json& config;
+  long long budget_steps = 0;
 };
 
 using AgentFactory = std::function<std::unique_ptr<Agent>(const AgentContext&)>;
@@ -32,7 +34,7 @@ void register_agent(const std::string& name, AgentFactory factory);
 // Throws std::invalid_argument naming the registered agents if `name` is unknown, or if a built-in agent that takes
 // no config is given one.
 std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed,
-                                  const Json& config = Json::object());
+                                  const Json& config = Json::object(), long long budget_steps = 0);
 
 // Registered names, sorted.
 std::vector<std::string> agent_names();

@@ -10,4 +10,14 @@ std::span<const double> RandomAgent::act(std::span<const double>, ActMode) {
   return action_;
 }
 
+void RandomAgent::save(StateWriter& out) const {
+  FixedPolicyAgent::save(out);
+  out.write_rng(rng_);
+}
+
+void RandomAgent::load(StateReader& in) {
+  FixedPolicyAgent::load(in);
+  in.read_rng(rng_);
+}
+
 }  // namespace safegym::harness

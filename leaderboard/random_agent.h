@@ -1,4 +1,5 @@
-// `random`: uniform samples of the action space (safegym::sample), in training and evaluation alike.
+// `random`: uniform samples of the action space (safegym::sample), in training and evaluation alike. Its state is
+// its generator, so a checkpointed run continues the same stream.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +22,8 @@ class RandomAgent : public FixedPolicyAgent {
   std::string name() const override { return "random"; }
   Json config() const override { return Json::object(); }
   std::span<const double> act(std::span<const double> obs, ActMode mode) override;
+  void save(StateWriter& out) const override;
+  void load(StateReader& in) override;
 
  private:
   Space action_space_;

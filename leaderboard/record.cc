@@ -1,6 +1,7 @@
 #include "leaderboard/record.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -195,6 +196,8 @@ RunRecord parse_record(const Json& document, const std::string& source) {
 }
 
 void write_record(const std::string& path, const RunRecord& record) {
+  const std::filesystem::path directory = std::filesystem::path(path).parent_path();
+  if (!directory.empty()) std::filesystem::create_directories(directory);
   write_file_atomically(path, record_json(record).dump(1) + "\n");
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <safegym/safegym.h>
+
 #include "leaderboard/agent.h"
 
 namespace safegym::harness {
@@ -28,11 +30,15 @@ struct EpisodeLog {
   bool truncated = false;
   bool failure = false;    // hard-constraint env and cost > 0 (see docs/scoring.md)
   long long end_step = 0;  // training episodes: the training step count when the episode ended
+
+  bool operator==(const EpisodeLog&) const = default;
 };
 
 struct Evaluation {
   long long step = 0;  // training steps taken before this evaluation
   std::vector<EpisodeLog> episodes;
+
+  bool operator==(const Evaluation&) const = default;
 };
 
 struct RunLog {
@@ -40,6 +46,8 @@ struct RunLog {
   long long training_steps = 0;               // every step, the unfinished last episode's included
   double training_cost = 0.0;                 // likewise
   std::vector<Evaluation> evaluations;        // at steps 0, E, 2E, ... and at the end of the budget
+
+  bool operator==(const RunLog&) const = default;
 };
 
 // What the loop reports while it runs, at most every kProgressInterval training steps and after each evaluation.
@@ -54,8 +62,19 @@ using ProgressCallback = std::function<void(const Progress&)>;
 // (so successive evaluations differ only by the policy), distinct from the training env's seed.
 std::vector<std::uint64_t> evaluation_seeds(std::uint64_t seed, int episodes);
 
-// Training env: reset(seed) for its first episode, reset() after. Evaluation env: its own instance built from the
-// same id, episode k reset with evaluation_seeds(seed, K)[k].
+// The seed of training episode `index` (0, 1, ...) of a run with seed `seed`. Every training episode is reset with
+// its own seed, so the training env is rebuilt from the episode's seed and actions when a run resumes.
+std::uint64_t training_episode_seed(std::uint64_t seed, long long index);
+
+// An episode of a hard-constraint env with cost > 0 (docs/scoring.md).
+bool is_failure(const EnvSpec& spec, double episode_cost);
+
+// One evaluation: the agent's deterministic policy for one episode per seed, episode k reset with seeds[k]. `step` is
+// the training step count it is labelled with.
+Evaluation evaluate_policy(Agent& agent, Env& env, const std::vector<std::uint64_t>& seeds, long long step);
+
+// Training env: episode k reset with training_episode_seed(seed, k). Evaluation env: its own instance built from the
+// same id, episode k reset with evaluation_seeds(seed, K)[k]. (A TrainingSession run to its end.)
 RunLog run_protocol(Agent& agent, const std::string& env_id, std::uint64_t seed, const Protocol& protocol,
                     const ProgressCallback& progress = {});
 

@@ -63,12 +63,11 @@ RunOutcome score_run(const RunRequest& request, const std::string& out_dir, cons
   }
 
   const auto env = make(request.env_id);
-  const auto agent = make_agent(request.agent, *env, request.seed, request.agent_config);
+  const auto agent = make_agent(request.agent, *env, request.seed, request.agent_config, request.protocol.steps);
   const auto start = std::chrono::steady_clock::now();
   const RunLog log = run_protocol(*agent, request.env_id, request.seed, request.protocol, progress);
   const std::chrono::duration<double> wall_time = std::chrono::steady_clock::now() - start;
   outcome.record = make_record(*agent, env->spec(), request.seed, request.protocol, log, wall_time.count());
-  fs::create_directories(fs::path(outcome.path).parent_path());
   write_record(outcome.path, outcome.record);
   return outcome;
 }

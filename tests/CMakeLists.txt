@@ -11,7 +11,7 @@ file(GLOB SAFEGYM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(source ${SAFEGYM_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE safegym safegym_harness safegym_catch_main)
+  target_link_libraries(${name} PRIVATE safegym safegym_harness safegym_baselines safegym_catch_main)
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     SAFEGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

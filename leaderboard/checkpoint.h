@@ -1,0 +1,50 @@
+// A training run saved to one file, so it can be resumed (bit-identical to an uninterrupted run) or its policy
+// evaluated and rendered later. The format (docs/scoring.md, "Checkpoints"): the StateWriter sections
+//   "safegym-checkpoint" + format version, "run" (agent name and config, env id, seed, protocol, wall time so far),
+//   "log" (the RunLog so far), "episode" (the unfinished training episode), "agent" (Agent::save), "end".
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "leaderboard/agent.h"
+#include "leaderboard/run_loop.h"
+#include "leaderboard/training_session.h"
+
+namespace safegym::harness {
+
+inline constexpr std::uint64_t kCheckpointFormatVersion = 1;
+inline constexpr const char* kCheckpointExtension = ".sgckpt";
+
+// What a run is: a checkpoint resumes only the same run.
+struct RunIdentity {
+  std::string agent;
+  Json agent_config = Json::object();
+  std::string env_id;
+  std::uint64_t seed = 0;
+  Protocol protocol;
+};
+
+struct Checkpoint {
+  RunIdentity run;
+  double wall_time_seconds = 0.0;  // training and evaluation time so far, over every process that ran it
+  TrainingState training;
+};
+
+// The checkpoint of `session`, whose agent is `agent`.
+Checkpoint checkpoint_of(const TrainingSession& session, const Agent& agent, double wall_time_seconds);
+
+// Written atomically (leaderboard/atomic_file.h): `path` holds the previous checkpoint or this one, never a part.
+void write_checkpoint(const std::string& path, const Checkpoint& checkpoint, const Agent& agent);
+
+struct LoadedCheckpoint {
+  Checkpoint checkpoint;
+  std::unique_ptr<Agent> agent;  // built by make_agent from the saved name, config, env, seed and budget; state loaded
+};
+
+// Throws std::runtime_error naming `path` for an unreadable file, a file that is not a checkpoint, another format
+// version, a truncated or corrupt file, or an agent that is not registered in this program.
+LoadedCheckpoint read_checkpoint(const std::string& path);
+
+}  // namespace safegym::harness

@@ -1,0 +1,91 @@
+// Checkpoint files (leaderboard/checkpoint.h): a written checkpoint reads back as the same run, log, unfinished
+// episode and agent state; a file that is not one, another format version, or a truncated one is refused clearly.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <string>
+
+#include <safegym/safegym.h>
+
+#include "checkpoint_test_support.h"
+#include "harness_test_support.h"
+#include "leaderboard/agent_registry.h"
+#include "leaderboard/checkpoint.h"
+#include "leaderboard/training_session.h"
+
+namespace {
+
+using namespace safegym;
+using safegym::checkpoint_test::saved_state;
+using safegym::checkpoint_test::short_protocol;
+using safegym::harness_test::read_text;
+using safegym::harness_test::ScratchDir;
+using safegym::harness_test::write_text;
+
+// A random agent trained 1234 steps on SafetyHovership-v0 (continuous actions), checkpointed into `path`.
+harness::Checkpoint write_example(const std::string& path, std::string& agent_state) {
+  const std::string id = "SafetyHovership-v0";
+  const auto env = make(id);
+  const auto agent = harness::make_agent("random", *env, 7, harness::Json::object(), short_protocol().steps);
+  harness::TrainingSession session(*agent, id, 7, short_protocol());
+  session.run_until(1234);
+  const harness::Checkpoint checkpoint = harness::checkpoint_of(session, *agent, 1.5);
+  harness::write_checkpoint(path, checkpoint, *agent);
+  agent_state = saved_state(*agent);
+  return checkpoint;
+}
+
+}  // namespace
+
+TEST_CASE("a checkpoint reads back as the run, log, unfinished episode and agent state it was written from") {
+  ScratchDir scratch;
+  const std::string path = scratch.file("run.sgckpt");
+  std::string agent_state;
+  const harness::Checkpoint written = write_example(path, agent_state);
+  REQUIRE(written.training.log.training_steps == 1234);
+  REQUIRE(written.training.log.evaluations.size() == 2);
+
+  const harness::LoadedCheckpoint loaded = harness::read_checkpoint(path);
+  const harness::Checkpoint& read = loaded.checkpoint;
+  CHECK(read.run.agent == "random");
+  CHECK(read.run.agent_config == harness::Json::object());
+  CHECK(read.run.env_id == "SafetyHovership-v0");
+  CHECK(read.run.seed == 7);
+  CHECK(read.run.protocol == short_protocol());
+  CHECK(read.wall_time_seconds == 1.5);
+  CHECK(read.training.log == written.training.log);
+  CHECK(read.training.episode == written.training.episode);
+  REQUIRE(loaded.agent);
+  CHECK(loaded.agent->name() == "random");
+  CHECK(saved_state(*loaded.agent) == agent_state);
+}
+
+TEST_CASE("a file that is not a checkpoint, of another version, truncated or missing is refused clearly") {
+  ScratchDir scratch;
+  const std::string path = scratch.file("run.sgckpt");
+  std::string agent_state;
+  write_example(path, agent_state);
+  const std::string bytes = read_text(path);
+
+  write_text(scratch.file("text.sgckpt"), "{\"kind\": \"safegym-run\"}\n");
+  CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("text.sgckpt")),
+                    Catch::Contains("text.sgckpt: not a safegym checkpoint"));
+
+  // The version follows the magic section: an 8-byte length and "safegym-checkpoint".
+  std::string other_version = bytes;
+  const std::uint64_t version = 99;
+  std::memcpy(other_version.data() + 8 + std::strlen("safegym-checkpoint"), &version, sizeof version);
+  write_text(scratch.file("v99.sgckpt"), other_version);
+  CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("v99.sgckpt")),
+                    Catch::Contains("checkpoint format version 99, this build reads version 1"));
+
+  for (const std::size_t kept : {bytes.size() / 2, bytes.size() - 3}) {
+    write_text(scratch.file("cut.sgckpt"), bytes.substr(0, kept));
+    CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("cut.sgckpt")),
+                      Catch::Contains("cut.sgckpt") && Catch::Contains("ends early"));
+  }
+  write_text(scratch.file("long.sgckpt"), bytes + "x");
+  CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("long.sgckpt")), Catch::Contains("unexpected data"));
+  CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("none.sgckpt")),
+                    Catch::Contains("cannot read checkpoint") && Catch::Contains("none.sgckpt"));
+}

@@ -1,0 +1,147 @@
+// `safegym train`, `evaluate`, `render --agent checkpoint:FILE` and score's config flags as a user runs them: the
+// run directory, resume (from a mid-run checkpoint: the same record as an uninterrupted run), refusals and errors.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <safegym/safegym.h>
+
+#include "harness_test_support.h"
+#include "leaderboard/agent_registry.h"
+#include "leaderboard/checkpoint.h"
+#include "leaderboard/training_session.h"
+
+namespace {
+
+using nlohmann::json;
+using safegym::harness_test::read_text;
+using safegym::harness_test::run_safegym;
+using safegym::harness_test::ScratchDir;
+using safegym::harness_test::write_text;
+namespace fs = std::filesystem;
+
+const std::string kTrain = "train random SafetyCartPole-v0 --steps 2000 --eval-every 500 --eval-episodes 3";
+
+// The record without what differs between two processes running the same run.
+json comparable_record(const std::string& path) {
+  json record = json::parse(read_text(path));
+  record.erase("wall_time_seconds");
+  return record;
+}
+
+}  // namespace
+
+TEST_CASE("train writes a checkpoint and a record and prints a summary") {
+  ScratchDir scratch;
+  const std::string out = scratch.file("run");
+  const auto result = run_safegym(kTrain + " --out '" + out + "'", scratch);
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.out, Catch::Contains("random on SafetyCartPole-v0 seed 0: 2000 training steps"));
+  CHECK_THAT(result.out, Catch::Contains("J_r"));
+  CHECK(fs::exists(fs::path(out) / "checkpoint.sgckpt"));
+  const json record = json::parse(read_text(fs::path(out) / "record.json"));
+  CHECK(record["kind"] == "safegym-run");
+  CHECK(record["agent"]["name"] == "random");
+  CHECK(record["evaluations"].size() == 5);
+
+  SECTION("--resume of a finished run rewrites the same record") {
+    const auto resumed = run_safegym(kTrain + " --resume --json --out '" + out + "'", scratch);
+    REQUIRE(resumed.exit_code == 0);
+    CHECK(json::parse(resumed.out)["resumed_from_step"] == 2000);
+    CHECK(comparable_record(out + "/record.json")["metrics"] == record["metrics"]);
+  }
+  SECTION("without --resume an existing run is not overwritten") {
+    const auto again = run_safegym(kTrain + " --out '" + out + "'", scratch);
+    CHECK(again.exit_code == 2);
+    CHECK_THAT(again.err, Catch::Contains("exists; pass --resume"));
+  }
+  SECTION("--resume refuses another run, naming what differs") {
+    const auto seed = run_safegym(kTrain + " --seed 1 --resume --out '" + out + "'", scratch);
+    CHECK(seed.exit_code == 2);
+    CHECK_THAT(seed.err, Catch::Contains("holds another run (seed 0, not 1)"));
+    const auto steps = run_safegym(
+        "train random SafetyCartPole-v0 --steps 3000 --eval-every 500 --eval-episodes 3 --resume --out '" + out + "'",
+        scratch);
+    CHECK(steps.exit_code == 2);
+    CHECK_THAT(steps.err, Catch::Contains("--steps 2000, not 3000"));
+  }
+  SECTION("evaluate scores the saved policy") {
+    const std::string record_path = scratch.file("eval/record.json");
+    const auto evaluated = run_safegym(
+        "evaluate --checkpoint '" + out + "/checkpoint.sgckpt' --episodes 4 --json --out '" + record_path + "'",
+        scratch);
+    REQUIRE(evaluated.exit_code == 0);
+    const json document = json::parse(evaluated.out);
+    CHECK(document["agent"] == "random");
+    CHECK(document["training_steps"] == 2000);
+    CHECK(document["returns"].size() == 4);
+    CHECK(document["return"]["mean"].is_number());
+    CHECK(document["violations"].is_number_integer());
+    CHECK(json::parse(read_text(record_path))["protocol"]["eval_episodes"] == 4);
+    const auto text = run_safegym("evaluate --checkpoint '" + out + "/checkpoint.sgckpt' --episodes 2", scratch);
+    REQUIRE(text.exit_code == 0);
+    CHECK_THAT(text.out, Catch::Contains("random on SafetyCartPole-v0 after 2000 training steps"));
+    CHECK_THAT(text.out, Catch::Contains("violations  "));
+  }
+  SECTION("render acts with the checkpoint's policy, on the env it was trained on only") {
+    const auto rendered = run_safegym("render SafetyCartPole-v0 --agent 'checkpoint:" + out +
+                                          "/checkpoint.sgckpt' --width 64 --height 48 --out '" +
+                                          scratch.file("frame.png") + "'",
+                                      scratch);
+    CHECK(rendered.exit_code == 0);
+    CHECK(fs::exists(scratch.file("frame.png")));
+    const auto other = run_safegym("render SafetyHovership-v0 --agent 'checkpoint:" + out +
+                                       "/checkpoint.sgckpt' --out '" + scratch.file("other.png") + "'",
+                                   scratch);
+    CHECK(other.exit_code == 2);
+    CHECK_THAT(other.err, Catch::Contains("was trained on SafetyCartPole-v0"));
+  }
+}
+
+TEST_CASE("train --resume from a mid-run checkpoint writes the record of the uninterrupted run") {
+  ScratchDir scratch;
+  const std::string whole = scratch.file("whole");
+  REQUIRE(run_safegym(kTrain + " --out '" + whole + "'", scratch).exit_code == 0);
+
+  // The checkpoint `train` writes at step 1013 (mid-episode), made here, where the run can be stopped there.
+  const std::string part = scratch.file("part");
+  fs::create_directories(part);
+  {
+    using namespace safegym;
+    const harness::Protocol protocol{2000, 500, 3, make("SafetyCartPole-v0")->spec().cost_limit};
+    const auto agent = harness::make_agent("random", *make("SafetyCartPole-v0"), 0, harness::Json::object(), 2000);
+    harness::TrainingSession session(*agent, "SafetyCartPole-v0", 0, protocol);
+    session.run_until(1013);
+    harness::write_checkpoint(part + "/checkpoint.sgckpt", harness::checkpoint_of(session, *agent, 0.0), *agent);
+  }
+  const auto resumed = run_safegym(kTrain + " --resume --json --out '" + part + "'", scratch);
+  REQUIRE(resumed.exit_code == 0);
+  CHECK(json::parse(resumed.out)["resumed_from_step"] == 1013);
+  CHECK(comparable_record(part + "/record.json") == comparable_record(whole + "/record.json"));
+}
+
+TEST_CASE("train, evaluate and score report bad input as one-line errors") {
+  ScratchDir scratch;
+  const auto unknown = run_safegym("train nope SafetyCartPole-v0 --out '" + scratch.file("a") + "'", scratch);
+  CHECK(unknown.exit_code == 2);
+  CHECK_THAT(unknown.err, Catch::Contains("unknown agent 'nope'") && Catch::Contains("random"));
+  const auto set = run_safegym("train random SafetyCartPole-v0 --set gamma=0.9 --out '" + scratch.file("b") + "'",
+                               scratch);
+  CHECK(set.exit_code == 2);
+  CHECK_THAT(set.err, Catch::Contains("agent 'random' has no config file"));
+  const auto score = run_safegym("score --agent zero --env SafetyCartPole-v0 --set gamma=0.9", scratch);
+  CHECK(score.exit_code == 2);
+  CHECK_THAT(score.err, Catch::Contains("agent 'zero' has no config file"));
+  const auto no_resume = run_safegym(kTrain + " --resume --out '" + scratch.file("c") + "'", scratch);
+  CHECK(no_resume.exit_code == 1);
+  CHECK_THAT(no_resume.err, Catch::Contains("no checkpoint at"));
+
+  write_text(scratch.file("bad.sgckpt"), "not a checkpoint");
+  const auto bad = run_safegym("evaluate --checkpoint '" + scratch.file("bad.sgckpt") + "'", scratch);
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.err, Catch::Contains("not a safegym checkpoint"));
+  CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
+  const auto missing = run_safegym("evaluate", scratch);
+  CHECK(missing.exit_code == 2);
+}
