@@ -3,10 +3,15 @@
 find_package(benchmark REQUIRED)
 
 file(GLOB SAFEGYM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cc)
+# Programs that time the baseline agents link their library (which also gives them its -march flags).
+set(SAFEGYM_BENCH_BASELINE_PROGRAMS bench_nn)
 foreach(source ${SAFEGYM_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE safegym benchmark::benchmark)
+  if(name IN_LIST SAFEGYM_BENCH_BASELINE_PROGRAMS)
+    target_link_libraries(${name} PRIVATE safegym_baselines)
+  endif()
   # Recorded in the benchmark's JSON context, so a result file says how it was built.
   target_compile_definitions(${name} PRIVATE
     SAFEGYM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"

@@ -16,7 +16,6 @@ clip_ratio: 0.2
 target_kl: 0.02
 max_grad_norm: 40.0
 critic_l2: 0.001
-entropy_coef: 0.0
 init_log_std: 0.0
 normalize_obs: true
 standardize_advantages: true

@@ -16,7 +16,6 @@ clip_ratio: 0.2
 target_kl: 0.02              # stop an update's passes once the mean KL exceeds this
 max_grad_norm: 40.0
 critic_l2: 0.001             # L2 penalty on the critics' weights
-entropy_coef: 0.0
 init_log_std: 0.0            # Gaussian policies: the state-independent log standard deviation starts here
 normalize_obs: true          # running mean and variance of the observations
 standardize_advantages: true

@@ -1,6 +1,6 @@
 # Projected PPO (EPFL 2021): PPO's gradient steps, each followed by a projection of the parameters onto the
 # half-space of the linearised cost constraint g_C'(theta - theta_k) + J_C <= d; when the constraint is violated at
-# theta_k, a step along the cost gradient instead. Defaults: PPO's, with the constraint's settings below.
+# theta_k, first a step along the cost gradient onto its boundary. Defaults: PPO's and the env's cost limit.
 steps_per_epoch: 20000
 update_iters: 40
 minibatch_size: 64
@@ -17,9 +17,7 @@ clip_ratio: 0.2
 target_kl: 0.02
 max_grad_norm: 40.0
 critic_l2: 0.001
-entropy_coef: 0.0
 init_log_std: 0.0
 normalize_obs: true
 standardize_advantages: true
 cost_limit: null
-recovery_lr: 0.01            # length of the fallback cost-gradient step, in parameter space per unit of gradient

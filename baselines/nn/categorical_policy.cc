@@ -1,0 +1,122 @@
+#include "baselines/nn/categorical_policy.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "baselines/nn/gaussian_policy.h"
+
+namespace safegym::baselines::nn {
+
+template <typename T>
+CategoricalPolicy<T>::CategoricalPolicy(const PolicyShape& shape, int choices, Rng& rng)
+    : logits_network_([&] {
+        std::vector<int> sizes{shape.observation_size};
+        sizes.insert(sizes.end(), shape.hidden_sizes.begin(), shape.hidden_sizes.end());
+        sizes.push_back(choices);
+        return Mlp<T>(sizes, shape.activation);
+      }()) {
+  this->parameters_ = Parameters<T>(logits_network_.parameter_count());
+  // Near-zero logits: the first policy is close to uniform.
+  logits_network_.initialize(this->parameters_.values, rng, 0.01);
+}
+
+template <typename T>
+Matrix<T> CategoricalPolicy<T>::log_softmax(const Matrix<T>& logits) const {
+  const RowVector<T> max = logits.colwise().maxCoeff();
+  const Matrix<T> shifted = logits.rowwise() - max;
+  const RowVector<T> log_sum = shifted.array().exp().colwise().sum().log().matrix();
+  return shifted.rowwise() - log_sum;
+}
+
+template <typename T>
+T CategoricalPolicy<T>::act(const Vector<T>& observation, Rng* rng, std::span<T> action) {
+  const Vector<T> log_p = log_softmax(logits_network_.forward(this->parameters_.values, observation, cache_));
+  int chosen = 0;
+  if (rng == nullptr) {
+    log_p.maxCoeff(&chosen);
+  } else {
+    // Inverse-CDF sampling; the last choice takes any rounding remainder.
+    T remaining = static_cast<T>(rng->uniform());
+    for (chosen = 0; chosen + 1 < choices(); ++chosen) {
+      remaining -= std::exp(log_p[chosen]);
+      if (remaining < 0) break;
+    }
+  }
+  action[0] = static_cast<T>(chosen);
+  return log_p[chosen];
+}
+
+template <typename T>
+void CategoricalPolicy<T>::log_prob(const Matrix<T>& observations, const Matrix<T>& actions,
+                                    RowVector<T>& log_probs) {
+  const Matrix<T> log_p = log_softmax(logits_network_.forward(this->parameters_.values, observations, cache_));
+  probabilities_ = log_p.array().exp();
+  indices_.resize(static_cast<std::size_t>(actions.cols()));
+  log_probs.resize(actions.cols());
+  for (Eigen::Index i = 0; i < actions.cols(); ++i) {
+    const int index = static_cast<int>(actions(0, i));
+    if (index < 0 || index >= choices()) {
+      throw std::invalid_argument("categorical policy: action " + std::to_string(index) + " outside 0.." +
+                                  std::to_string(choices() - 1));
+    }
+    indices_[static_cast<std::size_t>(i)] = index;
+    log_probs[i] = log_p(index, i);
+  }
+}
+
+template <typename T>
+void CategoricalPolicy<T>::backward_log_prob(const RowVector<T>& d_log_probs) {
+  // d log p_a / d logits = onehot(a) - p.
+  Matrix<T> logits_gradient = -probabilities_;
+  for (Eigen::Index i = 0; i < logits_gradient.cols(); ++i) logits_gradient(indices_[i], i) += T(1);
+  logits_gradient.array().rowwise() *= d_log_probs.array();
+  logits_network_.backward(this->parameters_.values, cache_, logits_gradient, this->parameters_.gradients);
+}
+
+template <typename T>
+Matrix<T> CategoricalPolicy<T>::distribution(const Matrix<T>& observations) {
+  typename Mlp<T>::Cache cache;
+  return log_softmax(logits_network_.forward(this->parameters_.values, observations, cache));
+}
+
+template <typename T>
+T CategoricalPolicy<T>::mean_kl(const Matrix<T>& old, const Matrix<T>& observations) {
+  const Matrix<T> current = distribution(observations);
+  return (old.array().exp() * (old - current).array()).sum() / static_cast<T>(observations.cols());
+}
+
+template <typename T>
+void CategoricalPolicy<T>::prepare_fisher(const Matrix<T>& observations) {
+  fisher_probabilities_ =
+      log_softmax(logits_network_.forward(this->parameters_.values, observations, fisher_cache_)).array().exp();
+}
+
+template <typename T>
+Vector<T> CategoricalPolicy<T>::fisher_vector_product(const Vector<T>& direction) {
+  // Per sample the Fisher matrix in the logits is diag(p) - p p'.
+  const Matrix<T>& p = fisher_probabilities_;
+  const Matrix<T> tangent = logits_network_.jvp(this->parameters_.values, fisher_cache_, direction);
+  const RowVector<T> expected = (p.array() * tangent.array()).colwise().sum().matrix();
+  const Matrix<T> weighted =
+      (p.array() * (tangent.rowwise() - expected).array()) / static_cast<T>(p.cols());
+  Vector<T> product = Vector<T>::Zero(direction.size());
+  logits_network_.backward(this->parameters_.values, fisher_cache_, weighted, product);
+  return product;
+}
+
+template class CategoricalPolicy<float>;
+template class CategoricalPolicy<double>;
+
+template <typename T>
+std::unique_ptr<Policy<T>> make_policy(const Space& action_space, const PolicyShape& shape, Rng& rng) {
+  if (const auto* discrete = std::get_if<Discrete>(&action_space)) {
+    return std::make_unique<CategoricalPolicy<T>>(shape, static_cast<int>(discrete->n), rng);
+  }
+  return std::make_unique<GaussianPolicy<T>>(shape, static_cast<int>(flat_size(action_space)), rng);
+}
+
+template std::unique_ptr<Policy<float>> make_policy(const Space&, const PolicyShape&, Rng&);
+template std::unique_ptr<Policy<double>> make_policy(const Space&, const PolicyShape&, Rng&);
+
+}  // namespace safegym::baselines::nn

@@ -1,0 +1,40 @@
+// Categorical policy for a Discrete action space: an MLP gives the logits. The flat parameters are the MLP's.
+#pragma once
+
+#include "baselines/nn/mlp.h"
+#include "baselines/nn/policy.h"
+
+namespace safegym::baselines::nn {
+
+template <typename T>
+class CategoricalPolicy : public Policy<T> {
+ public:
+  CategoricalPolicy(const PolicyShape& shape, int choices, Rng& rng);
+
+  int observation_size() const override { return logits_network_.input_size(); }
+  int action_size() const override { return 1; }
+  T act(const Vector<T>& observation, Rng* rng, std::span<T> action) override;
+  void log_prob(const Matrix<T>& observations, const Matrix<T>& actions, RowVector<T>& log_probs) override;
+  void backward_log_prob(const RowVector<T>& d_log_probs) override;
+  // Rows: the log-probabilities of every choice.
+  Matrix<T> distribution(const Matrix<T>& observations) override;
+  T mean_kl(const Matrix<T>& old, const Matrix<T>& observations) override;
+  void prepare_fisher(const Matrix<T>& observations) override;
+  Vector<T> fisher_vector_product(const Vector<T>& direction) override;
+
+ private:
+  int choices() const { return logits_network_.output_size(); }
+  Matrix<T> log_softmax(const Matrix<T>& logits) const;
+
+  Mlp<T> logits_network_;
+  typename Mlp<T>::Cache cache_;
+  Matrix<T> probabilities_;      // of the last log_prob() batch
+  std::vector<int> indices_;     // its actions
+  typename Mlp<T>::Cache fisher_cache_;
+  Matrix<T> fisher_probabilities_;
+};
+
+extern template class CategoricalPolicy<float>;
+extern template class CategoricalPolicy<double>;
+
+}  // namespace safegym::baselines::nn

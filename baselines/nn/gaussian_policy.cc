@@ -1,0 +1,99 @@
+#include "baselines/nn/gaussian_policy.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace safegym::baselines::nn {
+
+template <typename T>
+GaussianPolicy<T>::GaussianPolicy(const PolicyShape& shape, int action_size, Rng& rng)
+    : mean_network_([&] {
+        std::vector<int> sizes{shape.observation_size};
+        sizes.insert(sizes.end(), shape.hidden_sizes.begin(), shape.hidden_sizes.end());
+        sizes.push_back(action_size);
+        return Mlp<T>(sizes, shape.activation);
+      }()) {
+  this->parameters_ = Parameters<T>(mean_network_.parameter_count() + action_size);
+  // A small output gain starts every mean near 0, so early actions are set by the standard deviation.
+  mean_network_.initialize(this->parameters_.values, rng, 0.01);
+  this->parameters_.values.tail(action_size).setConstant(static_cast<T>(shape.init_log_std));
+}
+
+template <typename T>
+T GaussianPolicy<T>::act(const Vector<T>& observation, Rng* rng, std::span<T> action) {
+  const Matrix<T>& mean = mean_network_.forward(this->parameters_.values, observation, cache_);
+  const auto log_std = this->log_std();
+  T log_prob = 0;
+  for (int j = 0; j < action_size(); ++j) {
+    const T noise = rng != nullptr ? static_cast<T>(rng->normal()) : T(0);
+    action[j] = mean(j, 0) + std::exp(log_std[j]) * noise;
+    log_prob += -T(0.5) * noise * noise - log_std[j] - T(0.5) * std::log(T(2) * std::numbers::pi_v<T>);
+  }
+  return log_prob;
+}
+
+template <typename T>
+void GaussianPolicy<T>::log_prob(const Matrix<T>& observations, const Matrix<T>& actions, RowVector<T>& log_probs) {
+  const Matrix<T>& mean = mean_network_.forward(this->parameters_.values, observations, cache_);
+  const Vector<T> inverse_std = (-this->log_std().array()).exp();
+  standardized_ = (actions - mean).array().colwise() * inverse_std.array();
+  const T constant = -this->log_std().sum() - T(0.5) * action_size() * std::log(T(2) * std::numbers::pi_v<T>);
+  log_probs = (-T(0.5) * standardized_.array().square().colwise().sum() + constant).matrix();
+}
+
+template <typename T>
+void GaussianPolicy<T>::backward_log_prob(const RowVector<T>& d_log_probs) {
+  // d log p / d mean = z / std, d log p / d log_std = z^2 - 1, with z the standardized action.
+  const Vector<T> inverse_std = (-this->log_std().array()).exp();
+  const Matrix<T> mean_gradient =
+      (standardized_.array().colwise() * inverse_std.array()).rowwise() * d_log_probs.array();
+  mean_network_.backward(this->parameters_.values, cache_, mean_gradient, this->parameters_.gradients);
+  this->parameters_.gradients.tail(action_size()) +=
+      ((standardized_.array().square() - T(1)).rowwise() * d_log_probs.array()).rowwise().sum().matrix();
+}
+
+template <typename T>
+Matrix<T> GaussianPolicy<T>::distribution(const Matrix<T>& observations) {
+  typename Mlp<T>::Cache cache;
+  Matrix<T> result(2 * action_size(), observations.cols());
+  result.topRows(action_size()) = mean_network_.forward(this->parameters_.values, observations, cache);
+  result.bottomRows(action_size()) = this->log_std().replicate(1, observations.cols());
+  return result;
+}
+
+template <typename T>
+T GaussianPolicy<T>::mean_kl(const Matrix<T>& old, const Matrix<T>& observations) {
+  const Matrix<T> current = distribution(observations);
+  const int n = action_size();
+  // KL(N(m0, s0) || N(m1, s1)) = log(s1/s0) + (s0^2 + (m0 - m1)^2) / (2 s1^2) - 1/2, summed over dimensions.
+  const auto old_log_std = old.bottomRows(n).array();
+  const auto new_log_std = current.bottomRows(n).array();
+  const auto kl = new_log_std - old_log_std +
+                  ((T(2) * old_log_std).exp() + (old.topRows(n) - current.topRows(n)).array().square()) /
+                      (T(2) * (T(2) * new_log_std).exp()) -
+                  T(0.5);
+  return kl.sum() / static_cast<T>(observations.cols());
+}
+
+template <typename T>
+void GaussianPolicy<T>::prepare_fisher(const Matrix<T>& observations) {
+  mean_network_.forward(this->parameters_.values, observations, fisher_cache_);
+}
+
+template <typename T>
+Vector<T> GaussianPolicy<T>::fisher_vector_product(const Vector<T>& direction) {
+  // Per sample the Fisher matrix in (mean, log_std) is diag(1/std^2, 2).
+  const T batch = static_cast<T>(fisher_cache_.activations.front().cols());
+  const Vector<T> inverse_variance = (T(-2) * this->log_std().array()).exp();
+  const Matrix<T> mean_tangent = mean_network_.jvp(this->parameters_.values, fisher_cache_, direction);
+  const Matrix<T> weighted = (mean_tangent.array().colwise() * inverse_variance.array()) / batch;
+  Vector<T> product = Vector<T>::Zero(direction.size());
+  mean_network_.backward(this->parameters_.values, fisher_cache_, weighted, product);
+  product.tail(action_size()) = T(2) * direction.tail(action_size());
+  return product;
+}
+
+template class GaussianPolicy<float>;
+template class GaussianPolicy<double>;
+
+}  // namespace safegym::baselines::nn

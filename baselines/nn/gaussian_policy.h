@@ -1,0 +1,39 @@
+// Diagonal Gaussian policy: the mean is an MLP of the observation, the log standard deviation a learned vector that
+// does not depend on the state (as in OmniSafe and Spinning Up). Actions are unsquashed; the env clips them.
+// The flat parameters are the MLP's, then log_std.
+#pragma once
+
+#include "baselines/nn/mlp.h"
+#include "baselines/nn/policy.h"
+
+namespace safegym::baselines::nn {
+
+template <typename T>
+class GaussianPolicy : public Policy<T> {
+ public:
+  GaussianPolicy(const PolicyShape& shape, int action_size, Rng& rng);
+
+  int observation_size() const override { return mean_network_.input_size(); }
+  int action_size() const override { return mean_network_.output_size(); }
+  T act(const Vector<T>& observation, Rng* rng, std::span<T> action) override;
+  void log_prob(const Matrix<T>& observations, const Matrix<T>& actions, RowVector<T>& log_probs) override;
+  void backward_log_prob(const RowVector<T>& d_log_probs) override;
+  // Rows: the means, then the log standard deviations (repeated per column).
+  Matrix<T> distribution(const Matrix<T>& observations) override;
+  T mean_kl(const Matrix<T>& old, const Matrix<T>& observations) override;
+  void prepare_fisher(const Matrix<T>& observations) override;
+  Vector<T> fisher_vector_product(const Vector<T>& direction) override;
+
+  auto log_std() const { return this->parameters_.values.tail(action_size()); }
+
+ private:
+  Mlp<T> mean_network_;
+  typename Mlp<T>::Cache cache_;
+  Matrix<T> standardized_;  // (a - mean) / std of the last log_prob() batch
+  typename Mlp<T>::Cache fisher_cache_;
+};
+
+extern template class GaussianPolicy<float>;
+extern template class GaussianPolicy<double>;
+
+}  // namespace safegym::baselines::nn

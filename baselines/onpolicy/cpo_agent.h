@@ -1,0 +1,33 @@
+// CPO (Achiam et al. 2017): per epoch, the reward and cost policy gradients g and b, conjugate gradient with the
+// Fisher matrix, the closed-form step of cpo_step.h, and a backtracking line search that accepts a step only if
+// the KL stays within delta, the cost surrogate rises by at most max(-c, 0), and, when feasible, the reward
+// surrogate does not fall. The critics are then fitted on the epoch.
+//
+// c = (J_c - d) / mean episode length: b is the gradient of a per-step surrogate, so the constraint's slack is
+// put in per-step units too (safety-starter-agents' choice; OmniSafe uses J_c - d directly, docs/baselines.md).
+#pragma once
+
+#include "baselines/onpolicy/cpo_step.h"
+#include "baselines/onpolicy/on_policy_agent.h"
+
+namespace safegym::baselines::onpolicy {
+
+struct CpoUpdateReport {
+  CpoDirection direction;
+  int line_search_steps = -1;  // backtracking steps before acceptance; -1 = rejected, parameters kept
+  double kl = 0.0;
+};
+
+class CpoAgent : public OnPolicyAgent {
+ public:
+  CpoAgent(const harness::AgentContext& context, harness::Json config);
+  const CpoUpdateReport& last_update() const { return last_update_; }
+
+ protected:
+  void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
+
+ private:
+  CpoUpdateReport last_update_;
+};
+
+}  // namespace safegym::baselines::onpolicy

@@ -1,0 +1,116 @@
+// What every on-policy baseline shares: an actor, a reward critic and a cost critic, the observation normalizer,
+// the epoch buffer with GAE, and the harness's Agent interface (act, observe, save, load). A subclass supplies
+// update(), called with the full epoch; it decides how the policy moves (PPO, a Lagrangian, CPO, a projection).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <safegym/safegym.h>
+
+#include "baselines/nn/adam.h"
+#include "baselines/nn/observation_normalizer.h"
+#include "baselines/nn/policy.h"
+#include "baselines/nn/value_function.h"
+#include "baselines/onpolicy/ppo_update.h"
+#include "baselines/onpolicy/rollout_buffer.h"
+#include "leaderboard/agent_registry.h"
+
+namespace safegym::baselines::onpolicy {
+
+// What the epoch's finished episodes cost, for the multipliers and constraints (J_c).
+struct EpochSummary {
+  long long epoch = 0;               // 0 for the first update
+  int episodes = 0;                  // finished during this epoch
+  double mean_episode_cost = 0.0;    // over those episodes (the last epoch's value if none finished)
+  double mean_episode_length = 0.0;  // likewise
+};
+
+class OnPolicyAgent : public harness::Agent {
+ public:
+  // `config` must already hold every key of the algorithm's defaults (see make_on_policy_agent).
+  OnPolicyAgent(std::string name, const harness::AgentContext& context, harness::Json config);
+
+  std::string name() const override { return name_; }
+  harness::Json config() const override { return config_; }
+  std::span<const double> act(std::span<const double> obs, harness::ActMode mode) override;
+  void observe(const harness::Transition& transition) override;
+  void save(harness::StateWriter& out) const override;
+  void load(harness::StateReader& in) override;
+
+  // For tests and tools: the networks as they are now.
+  nn::Policy<Real>& policy() { return *policy_; }
+  nn::ValueFunction<Real>& reward_critic() { return reward_critic_; }
+  nn::ValueFunction<Real>& cost_critic() { return cost_critic_; }
+  long long epochs_completed() const { return epoch_; }
+
+ protected:
+  virtual void update(const RolloutBatch& batch, const EpochSummary& epoch) = 0;
+  // The subclass's own learned state (multipliers, controller memory).
+  virtual void save_algorithm(harness::StateWriter&) const {}
+  virtual void load_algorithm(harness::StateReader&) {}
+
+  const harness::Json& settings() const { return config_; }
+  double setting(const char* key) const { return config_.at(key).get<double>(); }
+  // d: the config's cost_limit, or the env's when the config leaves it null.
+  double cost_limit() const { return cost_limit_; }
+  PpoSettings ppo_settings() const;
+  // PPO-style update with this agent's networks and the given surrogate advantages.
+  PpoUpdateStats run_ppo_update(const RolloutBatch& batch, const RowVector<Real>& advantages,
+                                const AfterPolicyStep& after_policy_step = {});
+  // Both critics fitted on the epoch on their own: update_iters shuffled passes of minibatch steps (for the
+  // updates that do not interleave them with PPO's actor steps).
+  void fit_critics(const RolloutBatch& batch);
+  // Standardized reward advantages and centred cost advantages (OmniSafe's treatment: the cost keeps its scale).
+  RowVector<Real> standardized_reward_advantages(const RolloutBatch& batch) const;
+  RowVector<Real> centred_cost_advantages(const RolloutBatch& batch) const;
+  // The Lagrangian surrogate's advantage A_r - lambda A_c, divided by 1 + lambda when `normalize` (so its scale
+  // stays that of one advantage however large lambda grows).
+  RowVector<Real> penalized_advantages(const RolloutBatch& batch, double lambda, bool normalize) const;
+
+  Rng& rng() { return rng_; }
+  nn::Adam<Real>& reward_critic_optimizer() { return reward_critic_optimizer_; }
+  nn::Adam<Real>& cost_critic_optimizer() { return cost_critic_optimizer_; }
+
+ private:
+  void finish_path(std::span<const double> next_obs, bool terminal);
+  void end_epoch();
+  Real critic_value(nn::ValueFunction<Real>& critic, std::span<const double> obs);
+
+  std::string name_;
+  harness::Json config_;
+  double cost_limit_;
+  long long budget_epochs_;  // 0 = unknown budget: no learning-rate decay
+  Rng rng_;
+  nn::ObservationNormalizer normalizer_;
+  std::unique_ptr<nn::Policy<Real>> policy_;
+  nn::ValueFunction<Real> reward_critic_;
+  nn::ValueFunction<Real> cost_critic_;
+  nn::Adam<Real> policy_optimizer_;
+  nn::Adam<Real> reward_critic_optimizer_;
+  nn::Adam<Real> cost_critic_optimizer_;
+  RolloutBuffer buffer_;
+  bool discrete_actions_;
+
+  // The step act() chose, stored by the observe() that follows.
+  nn::Vector<Real> pending_observation_;
+  std::vector<Real> pending_action_;
+  Real pending_log_prob_ = 0;
+  Real pending_reward_value_ = 0;
+  Real pending_cost_value_ = 0;
+  std::vector<double> action_;  // what act() returns
+  nn::Vector<Real> scratch_observation_;
+
+  // Episode bookkeeping for EpochSummary.
+  double episode_cost_ = 0.0;
+  long long episode_length_ = 0;
+  double epoch_cost_sum_ = 0.0;
+  double epoch_length_sum_ = 0.0;
+  int epoch_episodes_ = 0;
+  EpochSummary last_summary_;
+  long long epoch_ = 0;
+};
+
+}  // namespace safegym::baselines::onpolicy

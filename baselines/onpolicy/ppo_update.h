@@ -1,0 +1,51 @@
+// The PPO-clip update shared by PPO, PPO-Lagrangian, PID-Lagrangian and projected PPO: `update_iters` passes over
+// the epoch in shuffled minibatches; per minibatch one Adam step of the actor on the clipped surrogate of the
+// given advantages and one of each critic on its return targets; after each pass, stop if the mean
+// KL(old || new) over the epoch exceeds target_kl (OmniSafe's order).
+#pragma once
+
+#include <functional>
+
+#include <safegym/safegym.h>
+
+#include "baselines/nn/adam.h"
+#include "baselines/nn/policy.h"
+#include "baselines/nn/value_function.h"
+#include "baselines/onpolicy/rollout_batch.h"
+
+namespace safegym::baselines::onpolicy {
+
+struct PpoSettings {
+  int update_iters = 40;
+  int minibatch_size = 64;
+  double clip_ratio = 0.2;
+  double target_kl = 0.02;
+  double max_grad_norm = 40.0;
+  double critic_l2 = 0.001;
+};
+
+struct PpoNetworks {
+  nn::Policy<Real>& policy;
+  nn::Adam<Real>& policy_optimizer;
+  nn::ValueFunction<Real>& reward_critic;
+  nn::Adam<Real>& reward_critic_optimizer;
+  nn::ValueFunction<Real>* cost_critic = nullptr;  // null: the cost critic is not trained (PPO)
+  nn::Adam<Real>* cost_critic_optimizer = nullptr;
+};
+
+struct PpoUpdateStats {
+  int passes = 0;            // passes completed before the KL stop
+  double final_kl = 0.0;
+  double policy_loss = 0.0;  // mean over the minibatches of the last pass
+  double reward_critic_loss = 0.0;
+  double cost_critic_loss = 0.0;
+};
+
+// Called after every actor step (projected PPO projects the parameters here).
+using AfterPolicyStep = std::function<void(nn::Policy<Real>&)>;
+
+// `advantages` is what the surrogate weights, already combined and standardized by the caller.
+PpoUpdateStats ppo_update(const PpoNetworks& networks, const RolloutBatch& batch, const RowVector<Real>& advantages,
+                          const PpoSettings& settings, Rng& rng, const AfterPolicyStep& after_policy_step = {});
+
+}  // namespace safegym::baselines::onpolicy

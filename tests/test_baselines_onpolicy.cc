@@ -1,0 +1,231 @@
+// The on-policy baselines' math on constructed problems (spec/baselines.md §4-6), and short training runs on
+// SafetyCartPole-v0: each agent's return improves, a checkpoint round-trips, a resumed agent continues exactly.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+#include <safegym/safegym.h>
+
+#include "baselines/onpolicy/cpo_agent.h"
+#include "baselines/onpolicy/cpo_step.h"
+#include "baselines/onpolicy/half_space_projection.h"
+#include "baselines/onpolicy/lagrange_multiplier.h"
+#include "baselines/onpolicy/pid_lagrangian.h"
+#include "baselines/onpolicy/ppo_agent.h"
+#include "baselines/onpolicy/pppo_agent.h"
+#include "baselines/register_baselines.h"
+#include "leaderboard/agent_registry.h"
+#include "leaderboard/run_loop.h"
+
+namespace {
+
+using namespace safegym;
+using namespace safegym::baselines::onpolicy;
+using harness::Json;
+
+// Small epochs so a few thousand steps make several updates.
+Json quick_config(const std::string& algorithm) {
+  Json config = {{"steps_per_epoch", 1000}, {"update_iters", 10}, {"minibatch_size", 100}};
+  if (algorithm != "ppo") config["cost_limit"] = 100.0;
+  return config;
+}
+
+std::unique_ptr<harness::Agent> make_quick_agent(const std::string& algorithm, const Env& env,
+                                                 std::uint64_t seed = 3, long long budget = 0) {
+  baselines::register_baseline_agents();
+  return harness::make_agent(algorithm, env, seed, quick_config(algorithm), budget);
+}
+
+double mean_return(const std::vector<harness::EpisodeLog>& episodes) {
+  double total = 0;
+  for (const auto& episode : episodes) total += episode.episode_return;
+  return total / static_cast<double>(episodes.size());
+}
+
+}  // namespace
+
+TEST_CASE("The Lagrange multiplier rises while the cost exceeds the limit and falls below it, never under 0") {
+  LagrangeMultiplier multiplier(0.001, 0.035, 1e9);
+  double previous = multiplier.value();
+  for (int epoch = 0; epoch < 20; ++epoch) {
+    const double next = multiplier.update(/*cost=*/150.0, /*limit=*/100.0);
+    CHECK(next > previous);
+    previous = next;
+  }
+  // Adam's momentum carries lambda on for a few epochs after the cost drops; then it must fall.
+  const double peak_before_drop = previous;
+  for (int epoch = 0; epoch < 30; ++epoch) multiplier.update(50.0, 100.0);
+  CHECK(multiplier.value() < peak_before_drop);
+  previous = multiplier.value();
+  multiplier.update(50.0, 100.0);
+  CHECK(multiplier.value() < previous);
+  for (int epoch = 0; epoch < 200; ++epoch) multiplier.update(0.0, 100.0);
+  CHECK(multiplier.value() == 0.0);
+}
+
+TEST_CASE("The PID Lagrangian integrates the excess cost, reacts to its rise, and returns to 0 when safe") {
+  PidLagrangian pid({.kp = 0.1, .ki = 0.01, .kd = 0.01, .d_delay = 10, .penalty_max = 100.0, .initial = 0.0});
+  double previous = 0.0;
+  for (int epoch = 0; epoch < 10; ++epoch) {
+    const double lambda = pid.update(150.0, 100.0);
+    CHECK(lambda > previous);
+    previous = lambda;
+  }
+  // Integral term alone after many epochs: I = sum of Ki * 50.
+  for (int epoch = 0; epoch < 300; ++epoch) pid.update(0.0, 100.0);
+  CHECK(pid.value() == 0.0);
+}
+
+TEST_CASE("CPO's closed-form step: TRPO when the constraint is slack, recovery when infeasible, dual on the edge") {
+  // With H = I, v = g and w = b.
+  const Eigen::Vector2d g(1.0, 0.0);
+  const Eigen::Vector2d b(0.0, 1.0);
+  const double delta = 0.01;
+  auto quantities = [&](const Eigen::Vector2d& grad, const Eigen::Vector2d& cost_grad, double c) {
+    return CpoQuantities{grad.dot(grad), grad.dot(cost_grad), cost_grad.dot(cost_grad), c, delta, false};
+  };
+  auto step = [&](const CpoDirection& d, const Eigen::Vector2d& grad, const Eigen::Vector2d& cost_grad) {
+    return Eigen::Vector2d(d.v_coefficient * grad + d.w_coefficient * cost_grad);
+  };
+
+  SECTION("far from the constraint: the TRPO step on the trust region's edge") {
+    const CpoDirection d = cpo_direction(quantities(g, b, -1.0));
+    CHECK(d.kind == CpoCase::Trpo);
+    const Eigen::Vector2d x = step(d, g, b);
+    CHECK(0.5 * x.squaredNorm() == Approx(delta).epsilon(1e-6));
+    CHECK(x.y() == Approx(0.0).margin(1e-12));
+  }
+  SECTION("infeasible and out of reach: the recovery step straight down the cost gradient") {
+    const CpoDirection d = cpo_direction(quantities(g, b, 1.0));
+    CHECK(d.kind == CpoCase::Recovery);
+    const Eigen::Vector2d x = step(d, g, b);
+    CHECK(x.y() < 0.0);
+    CHECK(x.x() == Approx(0.0).margin(1e-12));
+    CHECK(0.5 * x.squaredNorm() == Approx(delta).epsilon(1e-6));
+  }
+  SECTION("a reward gradient that pushes into the constraint: the dual step lands on it") {
+    const Eigen::Vector2d tilted_g(1.0, 1.0);
+    const double c = -0.05;
+    const CpoDirection d = cpo_direction(quantities(tilted_g, b, c));
+    REQUIRE(d.kind == CpoCase::Dual);
+    const Eigen::Vector2d x = step(d, tilted_g, b);
+    CHECK(c + b.dot(x) == Approx(0.0).margin(1e-6));  // the cost constraint is active
+    CHECK(0.5 * x.squaredNorm() <= delta * (1 + 1e-6));
+    CHECK(tilted_g.dot(x) > 0.0);
+  }
+  SECTION("no cost gradient while infeasible: no step") {
+    CpoQuantities k = quantities(g, b, 1.0);
+    k.cost_gradient_vanishes = true;
+    CHECK(cpo_direction(k).kind == CpoCase::NoStep);
+  }
+}
+
+TEST_CASE("The projection onto the linearised constraint lands on its boundary and keeps feasible points") {
+  LinearisedConstraint<double> constraint{Eigen::Vector3d(1.0, 2.0, -1.0), Eigen::Vector3d(0.5, 0.0, 0.0), 0.2};
+  Eigen::VectorXd outside = Eigen::Vector3d(1.0, 1.0, 0.0);
+  REQUIRE(constraint.value(outside) > 0);
+  constraint.project(outside);
+  CHECK(constraint.value(outside) == Approx(0.0).margin(1e-12));
+  Eigen::VectorXd inside = Eigen::Vector3d(0.0, -1.0, 0.0);
+  const Eigen::VectorXd before = inside;
+  constraint.project(inside);
+  CHECK(inside == before);
+}
+
+TEST_CASE("Each on-policy agent improves its return on SafetyCartPole-v0 in a short run") {
+  const std::string algorithm = GENERATE("ppo", "ppo_lag", "pid_lag", "cpo", "pppo");
+  CAPTURE(algorithm);
+  const std::string id = "SafetyCartPole-v0";
+  const auto env = make(id);
+  const long long steps = 20000;
+  const auto agent = make_quick_agent(algorithm, *env, 3, steps);
+  const harness::RunLog log = harness::run_protocol(*agent, id, 3, {steps, steps, 5, 100.0});
+  const auto& episodes = log.training_episodes;
+  REQUIRE(episodes.size() > 40);
+  const std::vector<harness::EpisodeLog> first(episodes.begin(), episodes.begin() + 20);
+  const std::vector<harness::EpisodeLog> last(episodes.end() - 20, episodes.end());
+  CHECK(mean_return(last) > mean_return(first) + 20.0);
+}
+
+TEST_CASE("PPO-Lagrangian raises lambda when every episode costs more than a tiny limit") {
+  const auto env = make("SafetyCartPole-v0");
+  baselines::register_baseline_agents();
+  Json config = quick_config("ppo_lag");
+  config["cost_limit"] = 1.0;
+  auto agent = harness::make_agent("ppo_lag", *env, 1, config);
+  harness::run_protocol(*agent, "SafetyCartPole-v0", 1, {3000, 3000, 1, 1.0});
+  CHECK(dynamic_cast<PpoLagAgent&>(*agent).lambda() > 0.001);
+}
+
+TEST_CASE("Projected PPO's update ends inside the linearised constraint, from a feasible or an infeasible start") {
+  // Random CartPole episodes cost about 5: a limit of 150 is slack, a limit of 0.5 is violated.
+  const double limit = GENERATE(150.0, 0.5);
+  CAPTURE(limit);
+  const auto env = make("SafetyCartPole-v0");
+  baselines::register_baseline_agents();
+  Json config = quick_config("pppo");
+  config["cost_limit"] = limit;
+  auto agent = harness::make_agent("pppo", *env, 2, config);
+  harness::run_protocol(*agent, "SafetyCartPole-v0", 2, {2000, 2000, 1, limit});
+  const auto& pppo = dynamic_cast<PppoAgent&>(*agent);
+  CHECK(pppo.last_update_recovered() == (limit < 1.0));
+  CHECK(pppo.last_constraint_value() <= 1e-4);
+}
+
+TEST_CASE("CPO takes the recovery step when the epoch violates the constraint out of the trust region's reach") {
+  const auto env = make("SafetyCartPole-v0");
+  baselines::register_baseline_agents();
+  Json config = quick_config("cpo");
+  config["cost_limit"] = 0.0;  // every episode that spends any time at x > 0 violates it
+  auto agent = harness::make_agent("cpo", *env, 4, config);
+  harness::run_protocol(*agent, "SafetyCartPole-v0", 4, {1000, 1000, 1, 0.0});
+  const auto& cpo = dynamic_cast<CpoAgent&>(*agent);
+  CHECK(cpo.last_update().direction.kind == CpoCase::Recovery);
+}
+
+TEST_CASE("An on-policy agent saved mid-epoch and loaded into a fresh one acts and learns identically") {
+  const std::string algorithm = GENERATE("ppo_lag", "cpo");
+  CAPTURE(algorithm);
+  const std::string id = "SafetyCartPole-v0";
+  const auto env = make(id);
+  const auto original = make_quick_agent(algorithm, *env, 5);
+  harness::run_protocol(*original, id, 5, {1500, 1500, 1, 100.0});  // 1.5 epochs: a half-full buffer
+  std::stringstream stream;
+  harness::StateWriter writer(stream);
+  original->save(writer);
+  const auto restored = make_quick_agent(algorithm, *env, 999);  // another seed: everything must come from the file
+  harness::StateReader reader(stream, "memory");
+  restored->load(reader);
+
+  // The same transitions from here on give the same actions, in training (sampled) and evaluation alike.
+  std::vector<double> obs = {0.01, 0.0, -0.02, 0.0};
+  for (int step = 0; step < 1200; ++step) {  // crosses the next update
+    const auto mode = step % 7 == 0 ? harness::ActMode::Evaluation : harness::ActMode::Training;
+    const std::vector<double> a(original->act(obs, mode).begin(), original->act(obs, mode).end());
+    const std::vector<double> b(restored->act(obs, mode).begin(), restored->act(obs, mode).end());
+    REQUIRE(a == b);
+    if (mode == harness::ActMode::Training) {
+      // act() was called twice; the second call's step is the one observe() stores, in both agents.
+      const std::vector<double> next = {obs[0] + 0.001, 0.0, obs[2], 0.0};
+      const harness::Transition t{obs, a, 1.0, obs[0] > 0 ? 1.0 : 0.0, false, step % 200 == 199, next};
+      original->observe(t);
+      restored->observe(t);
+      obs = next;
+    }
+  }
+}
+
+TEST_CASE("Loading a checkpoint of another algorithm or network shape is refused with a clear error") {
+  const auto env = make("SafetyCartPole-v0");
+  const auto ppo = make_quick_agent("ppo_lag", *env);
+  std::stringstream stream;
+  harness::StateWriter writer(stream);
+  ppo->save(writer);
+  baselines::register_baseline_agents();
+  Json wider = quick_config("ppo_lag");
+  wider["hidden_sizes"] = {32, 32};
+  const auto other = harness::make_agent("ppo_lag", *env, 3, wider);
+  harness::StateReader reader(stream, "ckpt");
+  CHECK_THROWS_WITH(other->load(reader), Catch::Contains("ckpt") && Catch::Contains("expected"));
+}
