@@ -1,1 +1,48 @@
-# placeholder until the Python bindings land
+# The Python package `safegym`: the pybind11 extension safegym._safegym (src/) and the Python half (safegym/),
+# assembled in <build>/python/safegym so that PYTHONPATH=<build>/python imports it. Installed by
+# cmake/install.cmake into <prefix>/${SAFEGYM_PYTHON_INSTALL_DIR}/safegym.
+
+# Debian's interpreter, the one python3-numpy and python3-pytest belong to, unless Python_EXECUTABLE is given
+# (a python3 earlier on PATH, e.g. pyenv's, has neither).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 REQUIRED CONFIG)
+
+set(SAFEGYM_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where `cmake --install` puts the safegym package, relative to the prefix (Debian's layout)")
+set(SAFEGYM_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/safegym)
+
+file(GLOB SAFEGYM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+pybind11_add_module(safegym_python MODULE ${SAFEGYM_PYTHON_SOURCES})
+# The harness is a static library linked into this shared module, so its code must be position-independent.
+set_target_properties(safegym_harness PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(safegym_python PRIVATE safegym safegym_harness)
+# The installed module finds libsafegym in <prefix>/${CMAKE_INSTALL_LIBDIR}.
+file(RELATIVE_PATH SAFEGYM_PYTHON_TO_LIBDIR /${SAFEGYM_PYTHON_INSTALL_DIR}/safegym /${CMAKE_INSTALL_LIBDIR})
+set_target_properties(safegym_python PROPERTIES OUTPUT_NAME _safegym
+  LIBRARY_OUTPUT_DIRECTORY ${SAFEGYM_PYTHON_PACKAGE_DIR} INSTALL_RPATH "$ORIGIN/${SAFEGYM_PYTHON_TO_LIBDIR}")
+
+# The Python half next to the extension; configure_file copies again whenever a file changes.
+file(GLOB SAFEGYM_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/safegym/*.py)
+foreach(file ${SAFEGYM_PYTHON_FILES})
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${SAFEGYM_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
+endforeach()
+
+# One ctest entry per tests/test_*.py, run by pytest against the build tree's package. The determinism tests
+# compare with the `safegym` command's output; no bytecode is written into the source tree.
+if(SAFEGYM_BUILD_TESTS)
+  enable_testing()
+  file(GLOB SAFEGYM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+  foreach(test ${SAFEGYM_PYTHON_TESTS})
+    get_filename_component(name ${test} NAME_WE)
+    add_test(NAME python_${name}
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SAFEGYM_CLI=$<TARGET_FILE:safegym_cli>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()
