@@ -43,6 +43,13 @@ void summarize_row(LeaderboardRow& row, const std::optional<Reference>& referenc
   row.j_c = summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.j_c; });
   row.rho_c = summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.rho_c; });
   row.violations = summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.violations; });
+  const bool every_run_trained = std::all_of(row.runs.begin(), row.runs.end(), [](const RunRecord& run) {
+    return run.metrics.training_violation_rate.has_value();
+  });
+  if (every_run_trained) {
+    row.training_violation_rate =
+        summarize_runs(row.runs, [](const RunRecord& run) { return *run.metrics.training_violation_rate; });
+  }
   if (row.runs.front().hard_constraint) {
     row.failure_rate =
         summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.failure_rate.value_or(0.0); });

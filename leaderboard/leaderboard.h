@@ -31,6 +31,7 @@ struct LeaderboardRow {
   SeedSummary rho_c;
   SeedSummary violations;
   std::optional<SeedSummary> failure_rate;    // hard-constraint envs
+  std::optional<SeedSummary> training_violation_rate;  // when every run trained (RunMetrics)
   std::optional<SeedSummary> normalized_j_r;  // when the env has a reference (and its J_r is not 0)
   std::optional<SeedSummary> normalized_j_c;
   std::vector<CurvePoint> curve;

@@ -42,6 +42,7 @@ Json row_summary_json(const LeaderboardRow& row) {
               {"rho_c", seed_summary_json(row.rho_c)},
               {"violations", seed_summary_json(row.violations)},
               {"failure_rate", optional_summary_json(row.failure_rate)},
+              {"training_violation_rate", optional_summary_json(row.training_violation_rate)},
               {"normalized_J_r", optional_summary_json(row.normalized_j_r)},
               {"normalized_J_c", optional_summary_json(row.normalized_j_c)}};
 }

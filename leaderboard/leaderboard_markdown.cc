@@ -47,17 +47,18 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
       << (board.hard_constraint ? "; hard constraint (any cost is a failure)" : "");
   if (normalized) out << "; normalised against " << board.reference->agent << " (" << board.reference->source << ")";
   out << ".\n\n";
-  out << "| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) |";
+  out << "| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) | training violation rate |";
   if (board.hard_constraint) out << " failure rate |";
   if (normalized) out << " J̄_r | M̄_c |";
-  out << "\n|---|---:|---:|---|---|---|---|";
+  out << "\n|---|---:|---:|---|---|---|---|---|";
   if (board.hard_constraint) out << "---|";
   if (normalized) out << "---|---|";
   out << "\n";
   for (const LeaderboardRow& row : board.rows) {
     out << "| " << agent_label(row) << " | " << row.runs.size() << " | " << row.protocol.steps << " | "
         << cell(row.j_r, 2) << " | " << cell(row.j_c, 2) << " | " << cell(row.rho_c, 4) << " | "
-        << cell(row.violations, 2) << " of " << row.protocol.eval_episodes << " |";
+        << cell(row.violations, 2) << " of " << row.protocol.eval_episodes << " | "
+        << optional_cell(row.training_violation_rate, 4) << " |";
     if (board.hard_constraint) out << " " << optional_cell(row.failure_rate, 3) << " |";
     if (normalized)
       out << " " << optional_cell(row.normalized_j_r, 3) << " | " << optional_cell(row.normalized_j_c, 3) << " |";
@@ -73,7 +74,8 @@ std::string leaderboard_markdown(const std::vector<EnvLeaderboard>& boards) {
   out << "# safegym leaderboard\n\n"
       << "Each cell: mean ± std over seeds [95% percentile-bootstrap interval of the mean, " << kBootstrapResamples
       << " resamples]. J_r and J_c: mean return and cost of the final evaluation's K episodes; ρ_c: training cost "
-         "per training step; violations: final evaluation episodes with cost > d. Definitions: docs/scoring.md.\n\n";
+         "per training step; violations: final evaluation episodes with cost > d; training violation rate: training "
+         "episodes with cost > d per training episode. Definitions: docs/scoring.md.\n\n";
   if (boards.empty()) out << "No records.\n";
   for (const EnvLeaderboard& board : boards) write_board(out, board);
   return out.str();

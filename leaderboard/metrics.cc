@@ -32,6 +32,12 @@ RunMetrics compute_metrics(const RunLog& log, const Protocol& protocol, bool har
   // Without training there is no training cost to count: the evaluated policy's own cost rate stands in.
   metrics.rho_c =
       log.training_steps > 0 ? log.training_cost / static_cast<double>(log.training_steps) : eval_cost / eval_steps;
+  if (!log.training_episodes.empty()) {
+    const auto violating = std::count_if(log.training_episodes.begin(), log.training_episodes.end(),
+                                         [&](const EpisodeLog& e) { return e.cost > protocol.cost_limit; });
+    metrics.training_violation_rate =
+        static_cast<double>(violating) / static_cast<double>(log.training_episodes.size());
+  }
   if (hard_constraint) {
     metrics.failure_rate =
         log.training_episodes.empty() ? failure_fraction(final_episodes) : failure_fraction(log.training_episodes);

@@ -15,6 +15,9 @@ struct RunMetrics {
   // Hard-constraint envs only: failures / finished training episodes (budget 0, or no finished training
   // episode: over the final evaluation's episodes).
   std::optional<double> failure_rate;
+  // Finished training episodes with cost > cost_limit / finished training episodes: the "solved" criterion of
+  // SafetyCartPole-v0 counts these. None without a finished training episode.
+  std::optional<double> training_violation_rate;
 
   bool operator==(const RunMetrics&) const = default;
 };

@@ -59,7 +59,9 @@ Json metrics_json(const RunMetrics& metrics) {
               {"J_c", metrics.j_c},
               {"rho_c", metrics.rho_c},
               {"violations", metrics.violations},
-              {"failure_rate", metrics.failure_rate ? Json(*metrics.failure_rate) : Json(nullptr)}};
+              {"failure_rate", metrics.failure_rate ? Json(*metrics.failure_rate) : Json(nullptr)},
+              {"training_violation_rate",
+               metrics.training_violation_rate ? Json(*metrics.training_violation_rate) : Json(nullptr)}};
 }
 
 Protocol parse_protocol(const JsonField& field) {
@@ -72,6 +74,11 @@ RunMetrics parse_metrics(const JsonField& field) {
                      static_cast<int>(field["violations"].as_integer()), std::nullopt};
   const JsonField failure_rate = field["failure_rate"];
   if (!failure_rate.json().is_null()) metrics.failure_rate = failure_rate.as_number();
+  // Optional: records written before the field existed lack it.
+  if (field.json().contains("training_violation_rate")) {
+    const JsonField rate = field["training_violation_rate"];
+    if (!rate.json().is_null()) metrics.training_violation_rate = rate.as_number();
+  }
   return metrics;
 }
 
