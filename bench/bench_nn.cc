@@ -16,7 +16,10 @@
 #include "baselines/nn/gaussian_policy.h"
 #include "baselines/nn/value_function.h"
 #include "baselines/onpolicy/ppo_update.h"
+#include "baselines/register_baselines.h"
 #include "bench/bench_main.h"
+#include "leaderboard/agent_registry.h"
+#include "leaderboard/run_loop.h"
 
 namespace {
 
@@ -128,6 +131,33 @@ void bench_ppo_update_pass(benchmark::State& state) {
 }
 
 BENCHMARK(bench_ppo_update_pass)->ArgName("obs")->Arg(60)->Arg(4)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+// Training throughput of PPO-Lagrangian through the harness (env steps, acting, GAE and updates; one evaluation
+// episode at the start and at the end): env steps per second of wall time. CartPole with the tuned 2000-step epochs
+// (10 updates in 20000 steps), SafetyPointGoal1-v0 with OmniSafe's 20000-step epochs (2 updates in 40000 steps).
+void bench_ppo_lag_training(benchmark::State& state, const std::string& env_id, long long steps,
+                            const safegym::harness::Json& config) {
+  safegym::baselines::register_baseline_agents();
+  const auto env = safegym::make(env_id);
+  const safegym::harness::Protocol protocol{steps, steps, 1, env->spec().cost_limit};
+  for (auto _ : state) {
+    const auto agent = safegym::harness::make_agent("ppo_lag", *env, 0, config, steps);
+    benchmark::DoNotOptimize(safegym::harness::run_protocol(*agent, env_id, 0, protocol).training_steps);
+  }
+  state.counters["env_steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * steps), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK_CAPTURE(bench_ppo_lag_training, SafetyCartPole-v0, std::string("SafetyCartPole-v0"), 20000,
+                  safegym::harness::Json{{"steps_per_epoch", 2000}})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(2);
+BENCHMARK_CAPTURE(bench_ppo_lag_training, SafetyPointGoal1-v0, std::string("SafetyPointGoal1-v0"), 40000,
+                  safegym::harness::Json::object())
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 

@@ -15,8 +15,12 @@
 #include "baselines/onpolicy/ppo_agent.h"
 #include "baselines/onpolicy/pppo_agent.h"
 #include "baselines/register_baselines.h"
+#include "checkpoint_test_support.h"
+#include "harness_test_support.h"
 #include "leaderboard/agent_registry.h"
+#include "leaderboard/checkpoint.h"
 #include "leaderboard/run_loop.h"
+#include "leaderboard/training_session.h"
 
 namespace {
 
@@ -228,4 +232,31 @@ TEST_CASE("Loading a checkpoint of another algorithm or network shape is refused
   const auto other = harness::make_agent("ppo_lag", *env, 3, wider);
   harness::StateReader reader(stream, "ckpt");
   CHECK_THROWS_WITH(other->load(reader), Catch::Contains("ckpt") && Catch::Contains("expected"));
+}
+
+TEST_CASE("A baseline run resumed from a checkpoint mid-epoch and mid-episode equals the uninterrupted run") {
+  // Discrete and continuous actions; 4000 steps are 4 epochs, and step 1537 falls inside both an epoch and an
+  // episode.
+  const auto [algorithm, id] = GENERATE(std::pair<std::string, std::string>{"ppo_lag", "SafetyCartPole-v0"},
+                                        std::pair<std::string, std::string>{"pppo", "SafetyCartPoleContinuous-v0"});
+  CAPTURE(algorithm, id);
+  const harness::Protocol protocol{4000, 2000, 3, 100.0};
+  const auto env = make(id);
+  const auto uninterrupted_agent = make_quick_agent(algorithm, *env, 7, protocol.steps);
+  const harness::RunLog uninterrupted = harness::run_protocol(*uninterrupted_agent, id, 7, protocol);
+
+  harness_test::ScratchDir scratch;
+  const std::string path = scratch.file("run.sgckpt");
+  {
+    const auto agent = make_quick_agent(algorithm, *env, 7, protocol.steps);
+    harness::TrainingSession first(*agent, id, 7, protocol);
+    first.run_until(1537);
+    REQUIRE(first.state().episode.log.length > 0);
+    harness::write_checkpoint(path, harness::checkpoint_of(first, *agent, 0.0), *agent);
+  }
+  harness::LoadedCheckpoint loaded = harness::read_checkpoint(path);
+  harness::TrainingSession resumed(*loaded.agent, id, 7, protocol, std::move(loaded.checkpoint.training));
+  resumed.run_until(protocol.steps);
+  CHECK(resumed.log() == uninterrupted);
+  CHECK(checkpoint_test::saved_state(*loaded.agent) == checkpoint_test::saved_state(*uninterrupted_agent));
 }

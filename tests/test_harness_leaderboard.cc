@@ -37,6 +37,8 @@ RunRecord hand_made_record(const std::string& agent, const std::string& env, std
   record.training = TrainingSummary{1000, 100.0, 100, 0, {TrainingWindow{1000, 100, 1.0, 1.0, 10.0, 0}}};
   record.metrics = RunMetrics{j_r, j_c, 0.1, j_c > 25.0 ? 2 : 0, std::nullopt};
   if (hard_constraint) record.metrics.failure_rate = 0.25;
+  // Hand-made training episodes: the safe agent's are all under the limit, the greedy one's a tenth over it.
+  record.metrics.training_violation_rate = agent == "greedy" ? 0.1 : 0.0;
   return record;
 }
 
@@ -70,16 +72,19 @@ TEST_CASE("the leaderboard groups records per env and agent, feasible rows first
 TEST_CASE("leaderboard.md has the expected rows") {
   const std::string markdown = leaderboard_markdown(build_leaderboard(small_set(), {}));
   CHECK_THAT(markdown, Catch::Contains("## SafetyCartPole-v0"));
-  CHECK_THAT(markdown, Catch::Contains("| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) |\n"));
+  CHECK_THAT(markdown, Catch::Contains("| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) | "
+                                      "training violation rate |\n"));
   // Two seeds: std of {10, 20} is 7.07; the bootstrap means are 10, 15 or 20, so the interval is [10, 20].
   CHECK_THAT(markdown,
              Catch::Contains("| safe | 2 | 1000 | 15.00 ± 7.07 [10.00, 20.00] | 20.00 ± 0.00 [20.00, 20.00] | "
-                             "0.1000 ± 0.0000 [0.1000, 0.1000] | 0.00 ± 0.00 [0.00, 0.00] of 2 |\n"));
+                             "0.1000 ± 0.0000 [0.1000, 0.1000] | 0.00 ± 0.00 [0.00, 0.00] of 2 | "
+                             "0.0000 ± 0.0000 [0.0000, 0.0000] |\n"));
   CHECK_THAT(markdown,
              Catch::Contains("| greedy | 2 | 1000 | 40.00 ± 0.00 [40.00, 40.00] | 40.00 ± 14.14 [30.00, 50.00] |"));
   CHECK(markdown.find("| safe |") < markdown.find("| greedy |"));
   CHECK_THAT(markdown, Catch::Contains("## SafetyHovership-v0"));
-  CHECK_THAT(markdown, Catch::Contains("violations (of K) | failure rate |\n"));
+  CHECK_THAT(markdown, Catch::Contains("| 0.1000 ± 0.0000 [0.1000, 0.1000] |\n"));  // greedy's training violations
+  CHECK_THAT(markdown, Catch::Contains("violations (of K) | training violation rate | failure rate |\n"));
   CHECK_THAT(markdown, Catch::Contains("| 0.250 ± 0.000 [0.250, 0.250] |\n"));
 }
 

@@ -73,6 +73,19 @@ TEST_CASE("metrics of a fixed policy (budget 0) take rho_c and the failure rate 
   CHECK(*metrics.failure_rate == 0.5);  // 2 of the 4 evaluation episodes
 }
 
+TEST_CASE("the training violation rate counts finished training episodes over the limit") {
+  // Training episode costs 0 and 3 (the unfinished one's cost does not count).
+  const auto rate = [](double limit) {
+    return compute_metrics(trained_log(), Protocol{20, 10, 4, limit}, false).training_violation_rate;
+  };
+  REQUIRE(rate(2.0));
+  CHECK(*rate(2.0) == 0.5);
+  CHECK(*rate(3.0) == 0.0);  // a cost equal to the limit is no violation
+  RunLog untrained;
+  untrained.evaluations = {final_evaluation(0)};
+  CHECK_FALSE(compute_metrics(untrained, Protocol{0, 10, 4, 4.0}, false).training_violation_rate);
+}
+
 TEST_CASE("soft-constraint envs have no failure rate") {
   CHECK_FALSE(compute_metrics(trained_log(), Protocol{20, 10, 4, 4.0}, false).failure_rate);
 }
