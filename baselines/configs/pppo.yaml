@@ -21,3 +21,4 @@ init_log_std: 0.0
 normalize_obs: true
 standardize_advantages: true
 cost_limit: null
+recovery_max_step: 0.3          # the fallback's longest step per epoch (parameter-space norm)
