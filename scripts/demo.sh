@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set up, build, and show what safegym does: the registry, a random-agent rollout over every env, the hovership's
 # viability ground truth, off-screen renders (MP4, GIF, PNG; no display needed), then the scoring harness: the built-in
-# agents scored on the classic suite and the leaderboard.
+# agents scored on the classic suite and the leaderboard, and the baseline agents: a short PPO-Lagrangian training run
+# and the committed reference policies evaluated and rendered.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build}"
@@ -41,3 +42,19 @@ echo "Records: $results_dir/<agent>/<env>/seed<N>.json (docs/results.md)"
 if command -v chromium >/dev/null 2>&1; then
   "$root/scripts/leaderboard-screenshot.sh" "$page" "$results_dir/leaderboard/leaderboard.png"
 fi
+echo
+echo "== baselines: a short PPO-Lagrangian run on SafetyCartPole-v0 =="
+rm -rf "$build_dir/demo-train"
+"$safegym" train ppo_lag SafetyCartPole-v0 --steps 20000 --eval-every 10000 --eval-episodes 5 \
+  --config "$root/baselines/configs/tuned/SafetyCartPole-v0/ppo_lag.yaml" --out "$build_dir/demo-train" 2>/dev/null
+echo
+echo "== baselines: the reference policies in leaderboard/policies/, evaluated on 20 episodes =="
+for policy in "$root"/leaderboard/policies/*/*.sgckpt; do
+  "$safegym" evaluate --checkpoint "$policy" --episodes 20
+done
+(
+  unset DISPLAY
+  "$safegym" render SafetyCartPole-v0 --agent "checkpoint:$root/leaderboard/policies/SafetyCartPole-v0/ppo_lag.sgckpt" \
+    --overlay --out "$renders_dir/cartpole_ppo_lag.mp4"
+)
+echo "Baseline results: $root/leaderboard/results/leaderboard/leaderboard.md (docs/baselines.md)"
