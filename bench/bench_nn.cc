@@ -2,7 +2,8 @@
 // synthetic 20000-sample epoch, single-threaded, in float, as the agents run it: a 64x64 tanh Gaussian actor with
 // 2 actions and two 64x64 critics, minibatch 64, Adam, grad-norm clipping 40, target_kl so large nothing stops.
 // Measured for observation size 60 (SafetyPointGoal1-v0) and 4 (CartPole). bench/pytorch_ppo_update.py is the same
-// update in PyTorch; bench/compare_pytorch.sh runs both and prints the comparison.
+// update in PyTorch; bench/compare_pytorch.sh runs both and prints the comparison. Also the whole training loop's
+// throughput: PPO-Lagrangian through the harness on SafetyCartPole-v0 and SafetyPointGoal1-v0.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
