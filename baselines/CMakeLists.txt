@@ -15,7 +15,7 @@ set(SAFEGYM_EMBEDDED_CONFIGS ${PROJECT_BINARY_DIR}/generated/baselines/embedded_
 add_custom_command(OUTPUT ${SAFEGYM_EMBEDDED_CONFIGS}
   COMMAND ${CMAKE_COMMAND} -DINPUT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/configs -DPATTERN=*.yaml
           -DOUTPUT=${SAFEGYM_EMBEDDED_CONFIGS} -DHEADER=baselines/config/embedded_configs.h
-          -DNAMESPACE=safegym::baselines -DFUNCTION=embedded_config_files
+          -DNAMESPACE=safegym::baselines -DFUNCTION=embedded_config_files -DTOP_LEVEL_ONLY=ON
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
   DEPENDS ${SAFEGYM_BASELINE_CONFIGS} ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
   COMMENT "Embedding baselines/configs/")

@@ -2,8 +2,14 @@
 #   std::span<const std::pair<std::string_view, std::string_view>> NAMESPACE::FUNCTION()
 # returning {file name relative to INPUT_DIR, file text} sorted by name, declared in HEADER. Run in script mode:
 #   cmake -DINPUT_DIR=<dir> -DPATTERN=*.yaml -DOUTPUT=<file.cc> -DHEADER=<include path> -DNAMESPACE=<ns>
-#         -DFUNCTION=<name> -P embed_text_files.cmake
-file(GLOB_RECURSE input_files RELATIVE ${INPUT_DIR} ${INPUT_DIR}/${PATTERN})
+#         -DFUNCTION=<name> [-DTOP_LEVEL_ONLY=ON] -P embed_text_files.cmake
+# Subdirectories are included unless TOP_LEVEL_ONLY is set (the agent configs keep per-env settings in
+# subdirectories that are files to pass with --config, not defaults).
+if(TOP_LEVEL_ONLY)
+  file(GLOB input_files RELATIVE ${INPUT_DIR} ${INPUT_DIR}/${PATTERN})
+else()
+  file(GLOB_RECURSE input_files RELATIVE ${INPUT_DIR} ${INPUT_DIR}/${PATTERN})
+endif()
 list(SORT input_files)
 set(delimiter "safegym_embedded")
 set(entries "")

@@ -2,6 +2,7 @@
 // YAML files and key=value assignments.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -103,4 +104,16 @@ TEST_CASE("a config file is merged before the assignments, and a bad file is a c
   CHECK_THROWS_WITH(resolve_config("ppo", scratch.file("list.yaml"), {}), Catch::Contains("expected a map"));
   CHECK_THROWS_WITH(resolve_config("ppo", scratch.file("missing.yaml"), {}),
                     Catch::Contains("cannot read config file"));
+}
+
+TEST_CASE("every per-env settings file under baselines/configs/tuned/ is a valid config of its algorithm") {
+  namespace fs = std::filesystem;
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(SAFEGYM_SOURCE_DIR) / "baselines/configs/tuned")) {
+    if (entry.path().extension() != ".yaml") continue;
+    CAPTURE(entry.path().string());
+    CHECK_NOTHROW(resolve_config(entry.path().stem().string(), entry.path().string(), {}));
+    ++files;
+  }
+  CHECK(files >= 5);
 }
