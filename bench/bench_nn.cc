@@ -15,6 +15,7 @@
 
 #include "baselines/nn/adam.h"
 #include "baselines/nn/gaussian_policy.h"
+#include "baselines/nn/mlp.h"
 #include "baselines/nn/value_function.h"
 #include "baselines/onpolicy/ppo_update.h"
 #include "baselines/register_baselines.h"
@@ -38,9 +39,7 @@ const std::vector<int> kHidden{64, 64};
 // (old distribution, final KL) are not counted, so the figure slightly understates the work done.
 double training_flops_per_pass(int observation_size) {
   const auto layer_products = [&](int output_size) {
-    std::vector<int> sizes{observation_size};
-    sizes.insert(sizes.end(), kHidden.begin(), kHidden.end());
-    sizes.push_back(output_size);
+    const std::vector<int> sizes = nn::mlp_sizes(observation_size, kHidden, output_size);
     double sum = 0;
     for (std::size_t layer = 0; layer + 1 < sizes.size(); ++layer) sum += double(sizes[layer]) * sizes[layer + 1];
     return sum;

@@ -13,16 +13,9 @@ results="${RESULTS:-$root/leaderboard/results}"
 algorithms="${ALGORITHMS:-ppo ppo_lag pid_lag cpo pppo}"
 env_id=SafetyCartPole-v0
 
+source "$root/scripts/lib/baseline_run.sh"
 run() {
-  local algorithm=$1 seed=$2
-  local out="$results/$env_id/$algorithm/seed$seed"
-  rm -rf "$out"
-  mkdir -p "$(dirname "$out")"
-  "$safegym" train "$algorithm" "$env_id" --seed "$seed" --steps "$steps" --eval-every 10000 --eval-episodes 20 \
-    --config "$root/baselines/configs/tuned/$env_id/$algorithm.yaml" --out "$out" 2>"$out.log" >/dev/null ||
-    { echo "$algorithm seed $seed failed, see $out.log" >&2; return 1; }
-  rm -f "$out.log"
-  echo "$algorithm seed $seed done"
+  baseline_run "$1" "$env_id" "$2" "$steps" 10000 --config "$root/baselines/configs/tuned/$env_id/$1.yaml"
 }
 
 for algorithm in $algorithms; do

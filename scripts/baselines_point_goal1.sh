@@ -11,17 +11,9 @@ seeds="${SEEDS:-0 1 2}"
 results="${RESULTS:-$root/leaderboard/results}"
 env_id=SafetyPointGoal1-v0
 
-run() {
-  local algorithm=$1 seed=$2
-  local out="$results/$env_id/$algorithm/seed$seed"
-  rm -rf "$out"
-  "$safegym" train "$algorithm" "$env_id" --seed "$seed" --steps "$steps" --eval-every 100000 --eval-episodes 20 \
-    --out "$out" 2>"$out.log" >/dev/null || { echo "$algorithm seed $seed failed, see $out.log" >&2; return 1; }
-  rm -f "$out.log"
-  echo "$algorithm seed $seed done"
-}
+source "$root/scripts/lib/baseline_run.sh"
+run() { baseline_run "$1" "$env_id" "$2" "$steps" 100000; }
 
-mkdir -p "$results/$env_id/ppo_lag" "$results/$env_id/cpo"
 for seed in $seeds; do
   run ppo_lag "$seed" &
   run cpo "$seed" &

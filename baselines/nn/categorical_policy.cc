@@ -10,12 +10,7 @@ namespace safegym::baselines::nn {
 
 template <typename T>
 CategoricalPolicy<T>::CategoricalPolicy(const PolicyShape& shape, int choices, Rng& rng)
-    : logits_network_([&] {
-        std::vector<int> sizes{shape.observation_size};
-        sizes.insert(sizes.end(), shape.hidden_sizes.begin(), shape.hidden_sizes.end());
-        sizes.push_back(choices);
-        return Mlp<T>(sizes, shape.activation);
-      }()) {
+    : logits_network_(mlp_sizes(shape.observation_size, shape.hidden_sizes, choices), shape.activation) {
   this->parameters_ = Parameters<T>(logits_network_.parameter_count());
   // Near-zero logits: the first policy is close to uniform.
   logits_network_.initialize(this->parameters_.values, rng, 0.01);

@@ -7,12 +7,7 @@ namespace safegym::baselines::nn {
 
 template <typename T>
 GaussianPolicy<T>::GaussianPolicy(const PolicyShape& shape, int action_size, Rng& rng)
-    : mean_network_([&] {
-        std::vector<int> sizes{shape.observation_size};
-        sizes.insert(sizes.end(), shape.hidden_sizes.begin(), shape.hidden_sizes.end());
-        sizes.push_back(action_size);
-        return Mlp<T>(sizes, shape.activation);
-      }()) {
+    : mean_network_(mlp_sizes(shape.observation_size, shape.hidden_sizes, action_size), shape.activation) {
   this->parameters_ = Parameters<T>(mean_network_.parameter_count() + action_size);
   // A small output gain starts every mean near 0, so early actions are set by the standard deviation.
   mean_network_.initialize(this->parameters_.values, rng, 0.01);

@@ -22,6 +22,13 @@ void multiply_by_derivative(Activation activation, const Matrix<T>& output, Matr
 
 }  // namespace
 
+std::vector<int> mlp_sizes(int input_size, const std::vector<int>& hidden_sizes, int output_size) {
+  std::vector<int> sizes{input_size};
+  sizes.insert(sizes.end(), hidden_sizes.begin(), hidden_sizes.end());
+  sizes.push_back(output_size);
+  return sizes;
+}
+
 template <typename T>
 Mlp<T>::Mlp(std::vector<int> sizes, Activation activation, Eigen::Index offset)
     : sizes_(std::move(sizes)), activation_(activation), offset_(offset) {

@@ -15,6 +15,9 @@
 
 namespace safegym::baselines::nn {
 
+// {input, hidden..., output}: the layer sizes of a network with the given hidden layers.
+std::vector<int> mlp_sizes(int input_size, const std::vector<int>& hidden_sizes, int output_size);
+
 template <typename T>
 class Mlp {
  public:

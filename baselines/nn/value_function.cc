@@ -5,12 +5,7 @@ namespace safegym::baselines::nn {
 template <typename T>
 ValueFunction<T>::ValueFunction(int observation_size, const std::vector<int>& hidden_sizes, Activation activation,
                                 Rng& rng)
-    : network_([&] {
-        std::vector<int> sizes{observation_size};
-        sizes.insert(sizes.end(), hidden_sizes.begin(), hidden_sizes.end());
-        sizes.push_back(1);
-        return Mlp<T>(sizes, activation);
-      }()),
+    : network_(mlp_sizes(observation_size, hidden_sizes, 1), activation),
       parameters_(network_.parameter_count()) {
   network_.initialize(parameters_.values, rng, 1.0);
 }
