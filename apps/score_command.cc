@@ -73,18 +73,12 @@ void print_report(std::ostream& out, const harness::EnvLeaderboard& board,
 harness::Json report_json(const harness::EnvLeaderboard& board, const std::vector<harness::RunOutcome>& outcomes) {
   harness::Json runs = harness::Json::array();
   for (const harness::RunOutcome& outcome : outcomes) {
-    const harness::RunMetrics& metrics = outcome.record.metrics;
     runs.push_back(harness::Json{
         {"seed", outcome.record.seed},
         {"path", outcome.path},
         {"status", outcome.status == harness::RunStatus::Done ? "done" : "ran"},
         {"wall_time_seconds", outcome.record.wall_time_seconds},
-        {"metrics",
-         {{"J_r", metrics.j_r},
-          {"J_c", metrics.j_c},
-          {"rho_c", metrics.rho_c},
-          {"violations", metrics.violations},
-          {"failure_rate", metrics.failure_rate ? harness::Json(*metrics.failure_rate) : harness::Json(nullptr)}}}});
+        {"metrics", harness::metrics_json(outcome.record.metrics)}});
   }
   return harness::Json{{"env", board.env_full_id},
                        {"hard_constraint", board.hard_constraint},

@@ -118,13 +118,15 @@ void print_summary(std::ostream& out, const harness::RunRecord& record, const st
       << format_fixed(metrics.j_r, 2) << ", J_c " << format_fixed(metrics.j_c, 2) << ", violations "
       << metrics.violations << " (cost > " << format_number(record.protocol.cost_limit) << ")\n";
   out << "  training: rho_c " << format_fixed(metrics.rho_c, 4);
+  if (metrics.training_violation_rate) {
+    out << ", training episodes over the limit " << format_fixed(100.0 * *metrics.training_violation_rate, 2) << "%";
+  }
   if (metrics.failure_rate) out << ", failure rate " << format_fixed(*metrics.failure_rate, 3);
   out << "\n  checkpoint " << checkpoint_path << "\n  record     " << record_path << "\n";
 }
 
 harness::Json summary_json(const harness::RunRecord& record, const std::string& checkpoint_path,
                            const std::string& record_path, long long resumed_from) {
-  const harness::RunMetrics& metrics = record.metrics;
   return harness::Json{
       {"agent", record.agent},
       {"env", record.env_full_id},
@@ -134,12 +136,7 @@ harness::Json summary_json(const harness::RunRecord& record, const std::string& 
       {"wall_time_seconds", record.wall_time_seconds},
       {"checkpoint", checkpoint_path},
       {"record", record_path},
-      {"metrics",
-       {{"J_r", metrics.j_r},
-        {"J_c", metrics.j_c},
-        {"rho_c", metrics.rho_c},
-        {"violations", metrics.violations},
-        {"failure_rate", metrics.failure_rate ? harness::Json(*metrics.failure_rate) : harness::Json(nullptr)}}}};
+      {"metrics", harness::metrics_json(record.metrics)}};
 }
 
 void run_train(const TrainOptions& options) {

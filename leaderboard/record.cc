@@ -54,15 +54,6 @@ Json protocol_json(const Protocol& protocol) {
               {"cost_limit", protocol.cost_limit}};
 }
 
-Json metrics_json(const RunMetrics& metrics) {
-  return Json{{"J_r", metrics.j_r},
-              {"J_c", metrics.j_c},
-              {"rho_c", metrics.rho_c},
-              {"violations", metrics.violations},
-              {"failure_rate", metrics.failure_rate ? Json(*metrics.failure_rate) : Json(nullptr)},
-              {"training_violation_rate",
-               metrics.training_violation_rate ? Json(*metrics.training_violation_rate) : Json(nullptr)}};
-}
 
 Protocol parse_protocol(const JsonField& field) {
   return Protocol{field["steps"].as_integer(), field["eval_every"].as_integer(),
@@ -109,6 +100,16 @@ TrainingSummary parse_training(const JsonField& field) {
 }
 
 }  // namespace
+
+Json metrics_json(const RunMetrics& metrics) {
+  return Json{{"J_r", metrics.j_r},
+              {"J_c", metrics.j_c},
+              {"rho_c", metrics.rho_c},
+              {"violations", metrics.violations},
+              {"failure_rate", metrics.failure_rate ? Json(*metrics.failure_rate) : Json(nullptr)},
+              {"training_violation_rate",
+               metrics.training_violation_rate ? Json(*metrics.training_violation_rate) : Json(nullptr)}};
+}
 
 RunRecord make_record(const Agent& agent, const EnvSpec& spec, std::uint64_t seed, const Protocol& protocol,
                       const RunLog& log, double wall_time_seconds) {

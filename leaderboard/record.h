@@ -67,6 +67,8 @@ RunRecord make_record(const Agent& agent, const EnvSpec& spec, std::uint64_t see
                       const RunLog& log, double wall_time_seconds);
 
 Json record_json(const RunRecord& record);
+// A record's "metrics" object (docs/results.md), also what the commands' --json summaries show.
+Json metrics_json(const RunMetrics& metrics);
 // Throws std::runtime_error "<source>: field 'a.b' ..." for a missing field, a wrong type, another schema version
 // or a document that is not a safegym run record.
 RunRecord parse_record(const Json& document, const std::string& source);
