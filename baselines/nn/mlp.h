@@ -30,7 +30,6 @@ class Mlp {
   Mlp(std::vector<int> sizes, Activation activation, Eigen::Index offset = 0);
 
   Eigen::Index parameter_count() const { return parameter_count_; }
-  Eigen::Index offset() const { return offset_; }
   int input_size() const { return sizes_.front(); }
   int output_size() const { return sizes_.back(); }
 

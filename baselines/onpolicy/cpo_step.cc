@@ -60,14 +60,4 @@ CpoDirection cpo_direction(const CpoQuantities& k) {
   return direction;
 }
 
-const char* to_string(CpoCase kind) {
-  switch (kind) {
-    case CpoCase::Trpo: return "trpo";
-    case CpoCase::Dual: return "dual";
-    case CpoCase::Recovery: return "recovery";
-    case CpoCase::NoStep: return "no_step";
-  }
-  return "unknown";
-}
-
 }  // namespace safegym::baselines::onpolicy

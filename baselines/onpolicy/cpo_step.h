@@ -32,6 +32,4 @@ struct CpoDirection {
 
 CpoDirection cpo_direction(const CpoQuantities& quantities);
 
-const char* to_string(CpoCase kind);
-
 }  // namespace safegym::baselines::onpolicy

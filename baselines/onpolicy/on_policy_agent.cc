@@ -54,7 +54,6 @@ OnPolicyAgent::OnPolicyAgent(std::string name, const harness::AgentContext& cont
       buffer_(config_.at("steps_per_epoch").get<int>(), observation_size(context.observation_space),
               policy_->action_size(), {setting("gamma"), setting("gae_lambda")},
               {setting("cost_gamma"), setting("cost_gae_lambda")}),
-      discrete_actions_(std::holds_alternative<Discrete>(context.action_space)),
       pending_action_(static_cast<std::size_t>(policy_->action_size())),
       action_(flat_size(context.action_space)) {
   const long long steps_per_epoch = config_.at("steps_per_epoch").get<long long>();

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,7 +43,6 @@ class OnPolicyAgent : public harness::Agent {
   nn::Policy<Real>& policy() { return *policy_; }
   nn::ValueFunction<Real>& reward_critic() { return reward_critic_; }
   nn::ValueFunction<Real>& cost_critic() { return cost_critic_; }
-  long long epochs_completed() const { return epoch_; }
 
  protected:
   virtual void update(const RolloutBatch& batch, const EpochSummary& epoch) = 0;
@@ -92,7 +90,6 @@ class OnPolicyAgent : public harness::Agent {
   nn::Adam<Real> reward_critic_optimizer_;
   nn::Adam<Real> cost_critic_optimizer_;
   RolloutBuffer buffer_;
-  bool discrete_actions_;
 
   // The step act() chose, stored by the observe() that follows.
   nn::Vector<Real> pending_observation_;
