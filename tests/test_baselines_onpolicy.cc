@@ -242,21 +242,6 @@ TEST_CASE("A baseline run resumed from a checkpoint mid-epoch and mid-episode eq
   CAPTURE(algorithm, id);
   const harness::Protocol protocol{4000, 2000, 3, 100.0};
   const auto env = make(id);
-  const auto uninterrupted_agent = make_quick_agent(algorithm, *env, 7, protocol.steps);
-  const harness::RunLog uninterrupted = harness::run_protocol(*uninterrupted_agent, id, 7, protocol);
-
-  harness_test::ScratchDir scratch;
-  const std::string path = scratch.file("run.sgckpt");
-  {
-    const auto agent = make_quick_agent(algorithm, *env, 7, protocol.steps);
-    harness::TrainingSession first(*agent, id, 7, protocol);
-    first.run_until(1537);
-    REQUIRE(first.state().episode.log.length > 0);
-    harness::write_checkpoint(path, harness::checkpoint_of(first, *agent, 0.0), *agent);
-  }
-  harness::LoadedCheckpoint loaded = harness::read_checkpoint(path);
-  harness::TrainingSession resumed(*loaded.agent, id, 7, protocol, std::move(loaded.checkpoint.training));
-  resumed.run_until(protocol.steps);
-  CHECK(resumed.log() == uninterrupted);
-  CHECK(checkpoint_test::saved_state(*loaded.agent) == checkpoint_test::saved_state(*uninterrupted_agent));
+  checkpoint_test::check_resume_equals_uninterrupted(
+      [&] { return make_quick_agent(algorithm, *env, 7, protocol.steps); }, id, 7, protocol, 1537);
 }

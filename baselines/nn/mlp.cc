@@ -102,14 +102,30 @@ const Matrix<T>& Mlp<T>::forward(const Vector<T>& values, const Matrix<T>& input
 template <typename T>
 void Mlp<T>::backward(const Vector<T>& values, const Cache& cache, const Matrix<T>& output_gradient,
                       Vector<T>& gradients, Matrix<T>* input_gradient) const {
+  backpropagate(values, cache, output_gradient, &gradients, input_gradient);
+}
+
+template <typename T>
+Matrix<T> Mlp<T>::input_gradient(const Vector<T>& values, const Cache& cache,
+                                 const Matrix<T>& output_gradient) const {
+  Matrix<T> result;
+  backpropagate(values, cache, output_gradient, nullptr, &result);
+  return result;
+}
+
+template <typename T>
+void Mlp<T>::backpropagate(const Vector<T>& values, const Cache& cache, const Matrix<T>& output_gradient,
+                           Vector<T>* gradients, Matrix<T>* input_gradient) const {
   Matrix<T> delta = output_gradient;  // dLoss/dz of the current layer
   Matrix<T> previous;
   for (int layer = layer_count() - 1; layer >= 0; --layer) {
     const int rows = sizes_[layer + 1];
     const int cols = sizes_[layer];
-    Eigen::Map<Matrix<T>>(gradients.data() + weight_offset(layer), rows, cols).noalias() +=
-        delta * cache.activations[layer].transpose();
-    Eigen::Map<Vector<T>>(gradients.data() + bias_offset(layer), rows) += delta.rowwise().sum();
+    if (gradients != nullptr) {
+      Eigen::Map<Matrix<T>>(gradients->data() + weight_offset(layer), rows, cols).noalias() +=
+          delta * cache.activations[layer].transpose();
+      Eigen::Map<Vector<T>>(gradients->data() + bias_offset(layer), rows) += delta.rowwise().sum();
+    }
     if (layer == 0 && input_gradient == nullptr) break;
     previous.noalias() = weights(values, layer).transpose() * delta;
     if (layer > 0) multiply_by_derivative(activation_, cache.activations[layer], previous);

@@ -42,6 +42,8 @@ class Mlp {
   // Adds dLoss/dparameters to `gradients` given dLoss/doutput; writes dLoss/dinput if `input_gradient` is set.
   void backward(const Vector<T>& values, const Cache& cache, const Matrix<T>& output_gradient, Vector<T>& gradients,
                 Matrix<T>* input_gradient = nullptr) const;
+  // dLoss/dinput alone (no parameter gradients): what an actor needs from a critic, dQ/daction.
+  Matrix<T> input_gradient(const Vector<T>& values, const Cache& cache, const Matrix<T>& output_gradient) const;
   // The derivative of the output along a direction in parameter space (the whole flat vector; this network reads
   // its own slice): J v, at the point of the last forward() into `cache`.
   Matrix<T> jvp(const Vector<T>& values, const Cache& cache, const Vector<T>& direction) const;
@@ -51,6 +53,8 @@ class Mlp {
   void add_weight_decay_gradient(const Vector<T>& values, T coefficient, Vector<T>& gradients) const;
 
  private:
+  void backpropagate(const Vector<T>& values, const Cache& cache, const Matrix<T>& output_gradient,
+                     Vector<T>* gradients, Matrix<T>* input_gradient) const;
   int layer_count() const { return static_cast<int>(sizes_.size()) - 1; }
   Eigen::Index weight_offset(int layer) const { return layer_offsets_[layer]; }
   Eigen::Index bias_offset(int layer) const { return layer_offsets_[layer] + sizes_[layer + 1] * sizes_[layer]; }

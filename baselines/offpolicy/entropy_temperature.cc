@@ -1,0 +1,48 @@
+#include "baselines/offpolicy/entropy_temperature.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace safegym::baselines::offpolicy {
+namespace {
+
+nn::AdamSettings temperature_optimizer(const TemperatureSettings& settings) {
+  nn::AdamSettings adam;
+  adam.learning_rate = settings.learning_rate;
+  return adam;
+}
+
+}  // namespace
+
+EntropyTemperature::EntropyTemperature(TemperatureSettings settings)
+    : settings_(settings), log_alpha_(1), optimizer_(1, temperature_optimizer(settings)) {
+  if (!(settings.initial > 0)) {
+    throw std::invalid_argument("entropy temperature: alpha_init must be positive, got " +
+                                std::to_string(settings.initial));
+  }
+  log_alpha_.values[0] = std::log(settings.initial);
+}
+
+double EntropyTemperature::value() const { return std::exp(log_alpha_.values[0]); }
+
+void EntropyTemperature::update(double mean_log_prob) {
+  if (!settings_.tune) return;
+  log_alpha_.gradients[0] = -(mean_log_prob + settings_.target_entropy);
+  optimizer_.step(log_alpha_);
+  log_alpha_.zero_gradients();
+}
+
+void EntropyTemperature::save(harness::StateWriter& out) const {
+  out.section("entropy_temperature");
+  out.write_f64(log_alpha_.values[0]);
+  optimizer_.save(out);
+}
+
+void EntropyTemperature::load(harness::StateReader& in) {
+  in.section("entropy_temperature");
+  log_alpha_.values[0] = in.read_f64();
+  optimizer_.load(in);
+}
+
+}  // namespace safegym::baselines::offpolicy

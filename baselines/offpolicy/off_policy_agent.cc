@@ -1,0 +1,308 @@
+#include "baselines/offpolicy/off_policy_agent.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "baselines/offpolicy/soft_q_target.h"
+
+namespace safegym::baselines::offpolicy {
+namespace {
+
+// The agent's generator is seeded apart from the env's (which reset(seed) seeds with the seed itself).
+constexpr std::uint64_t kAgentSeedSalt = 0x2545F4914F6CDD1DULL;
+
+const Box& box_of(const Space& space, const std::string& agent, const char* what) {
+  if (!std::holds_alternative<Box>(space)) {
+    throw std::invalid_argument(agent + " needs a Box " + what +
+                                " space (it is an off-policy agent for continuous control; use ppo, ppo_lag or cpo "
+                                "for discrete actions)");
+  }
+  return std::get<Box>(space);
+}
+
+int observation_size(const harness::AgentContext& context, const std::string& agent) {
+  return static_cast<int>(flat_size(box_of(context.observation_space, agent, "observation")));
+}
+
+int action_size(const harness::AgentContext& context, const std::string& agent) {
+  return static_cast<int>(flat_size(box_of(context.action_space, agent, "action")));
+}
+
+std::vector<int> hidden_sizes(const harness::Json& config) {
+  return config.at("hidden_sizes").get<std::vector<int>>();
+}
+
+nn::Activation activation(const harness::Json& config) {
+  return nn::parse_activation(config.at("activation").get<std::string>());
+}
+
+nn::AdamSettings adam(double learning_rate, double weight_decay = 0.0) {
+  nn::AdamSettings settings;
+  settings.learning_rate = learning_rate;
+  settings.weight_decay = weight_decay;
+  return settings;
+}
+
+TemperatureSettings temperature_settings(const harness::Json& config, int actions) {
+  TemperatureSettings settings;
+  settings.initial = config.at("alpha_init").get<double>();
+  settings.tune = config.at("auto_alpha").get<bool>();
+  settings.learning_rate = config.at("alpha_lr").get<double>();
+  const harness::Json& target = config.at("target_entropy");
+  settings.target_entropy = target.is_null() ? -static_cast<double>(actions) : target.get<double>();
+  return settings;
+}
+
+// The buffer never needs more room than the run has steps.
+long long replay_capacity(const harness::Json& config, long long budget_steps) {
+  const long long configured = config.at("replay_size").get<long long>();
+  return budget_steps > 0 ? std::min(configured, budget_steps) : configured;
+}
+
+long long positive_setting(const harness::Json& config, const char* key) {
+  const long long value = config.at(key).get<long long>();
+  if (value <= 0) {
+    throw std::invalid_argument(std::string(key) + " must be a positive integer, got " + std::to_string(value));
+  }
+  return value;
+}
+
+}  // namespace
+
+OffPolicyAgent::OffPolicyAgent(std::string name, const harness::AgentContext& context, harness::Json config)
+    : name_(std::move(name)),
+      config_(std::move(config)),
+      cost_limit_(config_.contains("cost_limit") && !config_.at("cost_limit").is_null()
+                      ? config_.at("cost_limit").get<double>()
+                      : context.spec.cost_limit),
+      observation_size_(observation_size(context, name_)),
+      rng_(context.seed ^ kAgentSeedSalt),
+      actor_(observation_size(context, name_), action_size(context, name_), hidden_sizes(config_),
+             activation(config_), rng_),
+      actor_optimizer_(actor_.parameters().size(),
+                       adam(setting("actor_lr"), config_.at("actor_weight_decay").get<double>())),
+      reward_critic_1_(critic_shape(), critic_optimizer(), rng_),
+      reward_critic_2_(critic_shape(), critic_optimizer(), rng_),
+      temperature_(temperature_settings(config_, action_size(context, name_))),
+      replay_(replay_capacity(config_, context.budget_steps), observation_size_, action_size(context, name_)),
+      action_(static_cast<std::size_t>(action_size(context, name_))) {
+  const Box& actions = std::get<Box>(context.action_space);
+  action_low_.resize(actor_.action_size());
+  action_high_.resize(actor_.action_size());
+  for (int j = 0; j < actor_.action_size(); ++j) {
+    if (!std::isfinite(actions.low[j]) || !std::isfinite(actions.high[j])) {
+      throw std::invalid_argument(name_ + " needs a bounded action box (tanh-squashed actions are rescaled to it)");
+    }
+    action_low_[j] = static_cast<Real>(actions.low[j]);
+    action_high_[j] = static_cast<Real>(actions.high[j]);
+  }
+  for (const char* key : {"batch_size", "update_every", "policy_delay", "steps_per_epoch"}) {
+    positive_setting(config_, key);
+  }
+  if (setting("updates_per_step") < 0) {
+    throw std::invalid_argument("updates_per_step must be >= 0, got " + std::to_string(setting("updates_per_step")));
+  }
+}
+
+QNetworkShape OffPolicyAgent::critic_shape(QOutput output) const {
+  return {observation_size_, actor_.action_size(), hidden_sizes(config_), activation(config_), output};
+}
+
+nn::AdamSettings OffPolicyAgent::critic_optimizer() const { return adam(setting("critic_lr")); }
+
+void OffPolicyAgent::to_env_action(const Vector<Real>& actor_action, std::span<double> env_action) const {
+  for (int j = 0; j < actor_.action_size(); ++j) {
+    const Real unit = std::clamp(actor_action[j], Real(-1), Real(1));
+    env_action[j] = static_cast<double>(action_low_[j] + (unit + Real(1)) * Real(0.5) * (action_high_[j] - action_low_[j]));
+  }
+}
+
+void OffPolicyAgent::to_actor_action(std::span<const double> env_action, Vector<Real>& actor_action) const {
+  actor_action.resize(actor_.action_size());
+  for (int j = 0; j < actor_.action_size(); ++j) {
+    const Real span = action_high_[j] - action_low_[j];
+    actor_action[j] = Real(2) * (static_cast<Real>(env_action[j]) - action_low_[j]) / span - Real(1);
+  }
+}
+
+void OffPolicyAgent::policy_action(const Vector<Real>& observation, bool sample, Vector<Real>& action) {
+  ActorSample result;
+  actor_.sample(observation, sample ? &rng_ : nullptr, result);
+  action = result.actions.col(0);
+}
+
+void OffPolicyAgent::warmup_action(const Vector<Real>&, Vector<Real>& action) {
+  // Uniform random actions fill the buffer before the policy means anything.
+  for (int j = 0; j < actor_.action_size(); ++j) action[j] = static_cast<Real>(rng_.uniform(-1.0, 1.0));
+}
+
+void OffPolicyAgent::training_action(const Vector<Real>& observation, Vector<Real>& action) {
+  policy_action(observation, true, action);
+}
+
+void OffPolicyAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>& action) {
+  policy_action(observation, false, action);
+}
+
+std::span<const double> OffPolicyAgent::act(std::span<const double> obs, harness::ActMode mode) {
+  Vector<Real> observation(static_cast<Eigen::Index>(obs.size()));
+  for (std::size_t i = 0; i < obs.size(); ++i) observation[static_cast<Eigen::Index>(i)] = static_cast<Real>(obs[i]);
+  Vector<Real> action(actor_.action_size());
+  if (mode == harness::ActMode::Evaluation) {
+    evaluation_action(observation, action);
+  } else {
+    if (training_steps_ < config_.at("start_steps").get<long long>()) {
+      warmup_action(observation, action);
+    } else {
+      training_action(observation, action);
+    }
+    pending_observation_ = observation;
+    pending_action_ = action;
+  }
+  to_env_action(action, action_);
+  return action_;
+}
+
+void OffPolicyAgent::observe(const harness::Transition& transition) {
+  next_observation_.resize(static_cast<Eigen::Index>(transition.next_obs.size()));
+  for (std::size_t i = 0; i < transition.next_obs.size(); ++i) {
+    next_observation_[static_cast<Eigen::Index>(i)] = static_cast<Real>(transition.next_obs[i]);
+  }
+  StoredTransition stored{static_cast<Real>(transition.reward), static_cast<Real>(transition.cost),
+                          transition.terminated};
+  adjust_stored_transition(stored);
+  replay_.store(pending_observation_, pending_action_, stored.reward, stored.cost, next_observation_, stored.terminal);
+  ++training_steps_;
+
+  episode_cost_ += transition.cost;
+  if (transition.terminated || transition.truncated) {
+    epoch_cost_sum_ += episode_cost_;
+    ++epoch_episodes_;
+    episode_cost_ = 0.0;
+  }
+
+  const long long update_every = config_.at("update_every").get<long long>();
+  if (training_steps_ >= config_.at("update_after").get<long long>() && training_steps_ % update_every == 0) {
+    update_credit_ += static_cast<double>(update_every) * setting("updates_per_step");
+    while (update_credit_ >= 1.0) {
+      gradient_step();
+      update_credit_ -= 1.0;
+    }
+  }
+  if (training_steps_ % config_.at("steps_per_epoch").get<long long>() == 0) {
+    end_epoch({epoch_episodes_, epoch_episodes_ > 0 ? epoch_cost_sum_ / epoch_episodes_ : 0.0});
+    epoch_cost_sum_ = 0.0;
+    epoch_episodes_ = 0;
+  }
+}
+
+void OffPolicyAgent::gradient_step() {
+  replay_.sample(config_.at("batch_size").get<int>(), rng_, batch_);
+  actor_.sample(batch_.next_observations, &rng_, next_sample_);
+  update_reward_critics(batch_, next_sample_);
+  update_safety_critics(batch_, next_sample_);
+  ++gradient_steps_;
+  if (gradient_steps_ % config_.at("policy_delay").get<long long>() == 0) update_actor(batch_);
+  update_safety_weights(batch_);
+  const Real tau = static_cast<Real>(setting("tau"));
+  reward_critic_1_.update_target(tau);
+  reward_critic_2_.update_target(tau);
+  update_safety_targets(tau);
+}
+
+void OffPolicyAgent::update_reward_critics(const ReplayBatch& batch, const ActorSample& next) {
+  const Real gamma = static_cast<Real>(setting("gamma"));
+  const Real alpha = static_cast<Real>(temperature_.value());
+  const RowVector<Real> target = soft_q_target(
+      critic_reward(batch), batch.terminals, reward_critic_1_.target_value(batch.next_observations, next.actions),
+      reward_critic_2_.target_value(batch.next_observations, next.actions), next.log_probs, gamma, alpha);
+  const Real scale = Real(2) / static_cast<Real>(batch.rewards.size());  // d/dQ of mean((Q - y)^2)
+  const Real max_grad_norm = static_cast<Real>(setting("max_grad_norm"));
+  for (QNetwork* critic : {&reward_critic_1_, &reward_critic_2_}) {
+    QNetwork::Evaluation evaluation;
+    const RowVector<Real>& value = critic->value(batch.observations, batch.actions, evaluation);
+    critic->backward(evaluation, scale * (value - target));
+    critic->step(max_grad_norm);
+  }
+}
+
+void OffPolicyAgent::update_actor(const ReplayBatch& batch) {
+  actor_.sample(batch.observations, &rng_, current_sample_);
+  QNetwork::Evaluation first;
+  QNetwork::Evaluation second;
+  const RowVector<Real>& q1 = reward_critic_1_.value(batch.observations, current_sample_.actions, first);
+  const RowVector<Real>& q2 = reward_critic_2_.value(batch.observations, current_sample_.actions, second);
+  const Real per_sample = Real(1) / static_cast<Real>(q1.size());
+  // d/da of -mean(min(Q1, Q2)): the smaller critic's gradient, per sample.
+  RowVector<Real> first_weight = RowVector<Real>::Zero(q1.size());
+  RowVector<Real> second_weight = RowVector<Real>::Zero(q1.size());
+  for (Eigen::Index k = 0; k < q1.size(); ++k) (q1[k] <= q2[k] ? first_weight : second_weight)[k] = -per_sample;
+  Matrix<Real> action_gradient = reward_critic_1_.action_gradient(first, first_weight) +
+                                 reward_critic_2_.action_gradient(second, second_weight);
+  add_actor_safety_gradient(batch, current_sample_, action_gradient);
+  const Real scale = actor_loss_scale();
+  action_gradient /= scale;
+  const RowVector<Real> log_prob_gradient =
+      RowVector<Real>::Constant(q1.size(), static_cast<Real>(temperature_.value()) * per_sample / scale);
+  actor_.backward(current_sample_, action_gradient, log_prob_gradient);
+  add_actor_regularizer_gradient(batch);
+  const Real max_grad_norm = static_cast<Real>(setting("max_grad_norm"));
+  if (max_grad_norm > 0) nn::clip_gradient_norm(actor_.parameters(), max_grad_norm);
+  actor_optimizer_.step(actor_.parameters());
+  actor_.parameters().zero_gradients();
+  temperature_.update(static_cast<double>(current_sample_.log_probs.mean()));
+}
+
+void OffPolicyAgent::copy_learned_state(const OffPolicyAgent& source) {
+  if (source.actor_.parameters().size() != actor_.parameters().size() ||
+      source.reward_critic_1_.parameters().size() != reward_critic_1_.parameters().size()) {
+    throw std::invalid_argument(name_ + ": cannot start from the '" + source.name_ +
+                                "' agent: its networks have other shapes (same env and hidden_sizes needed)");
+  }
+  actor_.parameters().values = source.actor_.parameters().values;
+  reward_critic_1_ = source.reward_critic_1_;
+  reward_critic_2_ = source.reward_critic_2_;
+  temperature_ = source.temperature_;
+}
+
+void OffPolicyAgent::save(harness::StateWriter& out) const {
+  out.section("off_policy_agent");
+  out.write_string(name_);
+  out.write_rng(rng_);
+  nn::save_values(out, actor_.parameters().values);
+  actor_optimizer_.save(out);
+  reward_critic_1_.save(out);
+  reward_critic_2_.save(out);
+  temperature_.save(out);
+  replay_.save(out);
+  out.write_i64(training_steps_);
+  out.write_i64(gradient_steps_);
+  out.write_f64(update_credit_);
+  out.write_f64(episode_cost_);
+  out.write_f64(epoch_cost_sum_);
+  out.write_i64(epoch_episodes_);
+  save_algorithm(out);
+}
+
+void OffPolicyAgent::load(harness::StateReader& in) {
+  in.section("off_policy_agent");
+  const std::string saved = in.read_string();
+  if (saved != name_) in.fail("a '" + saved + "' agent, expected '" + name_ + "'");
+  in.read_rng(rng_);
+  nn::load_values(in, actor_.parameters().values, "actor parameters");
+  actor_optimizer_.load(in);
+  reward_critic_1_.load(in);
+  reward_critic_2_.load(in);
+  temperature_.load(in);
+  replay_.load(in);
+  training_steps_ = in.read_i64();
+  gradient_steps_ = in.read_i64();
+  update_credit_ = in.read_f64();
+  episode_cost_ = in.read_f64();
+  epoch_cost_sum_ = in.read_f64();
+  epoch_episodes_ = static_cast<int>(in.read_i64());
+  load_algorithm(in);
+}
+
+}  // namespace safegym::baselines::offpolicy

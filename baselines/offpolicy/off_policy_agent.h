@@ -1,0 +1,148 @@
+// What every SAC-based baseline shares (Haarnoja et al. 2018): the replay buffer, the tanh-squashed Gaussian actor,
+// twin reward critics with Polyak-averaged targets, the entropy temperature, warm-up with uniform random actions,
+// the update-to-data ratio, and the harness's Agent interface (act, observe, save, load). Plain SAC is this class
+// with no hooks overridden; the safe variants add critics and multipliers through the protected hooks, each called
+// at a fixed point of one gradient step:
+//
+//   1. batch ~ replay; a' ~ pi(.|s')
+//   2. reward critics: y = critic_reward(batch) + gamma (1 - done) (min Q'(s', a') - alpha log pi(a'|s'))
+//   3. update_safety_critics(batch, a')
+//   4. every policy_delay steps, actor: a~ ~ pi(.|s), loss mean(alpha log pi - min Q(s, a~)) + the safety term that
+//      add_actor_safety_gradient() differentiates with respect to a~, divided by actor_loss_scale(); plus
+//      add_actor_regularizer_gradient(); then the temperature
+//   5. update_safety_weights(batch); Polyak for the reward critics and update_safety_targets()
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <safegym/safegym.h>
+
+#include "baselines/nn/adam.h"
+#include "baselines/offpolicy/entropy_temperature.h"
+#include "baselines/offpolicy/q_network.h"
+#include "baselines/offpolicy/replay_buffer.h"
+#include "baselines/offpolicy/squashed_gaussian_actor.h"
+#include "leaderboard/agent_registry.h"
+
+namespace safegym::baselines::offpolicy {
+
+// The finished training episodes since the last epoch boundary, for multipliers on the episodic cost.
+struct EpisodeCosts {
+  int episodes = 0;
+  double mean_episode_cost = 0.0;
+};
+
+class OffPolicyAgent : public harness::Agent {
+ public:
+  // `config` must already hold every key of the algorithm's defaults (baselines/configs/<name>.yaml).
+  OffPolicyAgent(std::string name, const harness::AgentContext& context, harness::Json config);
+
+  std::string name() const override { return name_; }
+  harness::Json config() const override { return config_; }
+  std::span<const double> act(std::span<const double> obs, harness::ActMode mode) override;
+  void observe(const harness::Transition& transition) override;
+  void save(harness::StateWriter& out) const override;
+  void load(harness::StateReader& in) override;
+
+  // For tests, tools and benchmarks.
+  SquashedGaussianActor& actor() { return actor_; }
+  QNetwork& reward_critic(int index) { return index == 0 ? reward_critic_1_ : reward_critic_2_; }
+  ReplayBuffer& replay() { return replay_; }
+  double temperature() const { return temperature_.value(); }
+  long long gradient_steps() const { return gradient_steps_; }
+  // One gradient step on a sampled batch (what observe() runs update_every * updates_per_step times).
+  void gradient_step();
+  // The action of the deterministic policy or a sample, in the actor's units [-1, 1].
+  void policy_action(const Vector<Real>& observation, bool sample, Vector<Real>& action);
+  // The env-unit action of an actor-unit one, and back.
+  void to_env_action(const Vector<Real>& actor_action, std::span<double> env_action) const;
+  void to_actor_action(std::span<const double> env_action, Vector<Real>& actor_action) const;
+
+ protected:
+  // What the transition stored for a step is; a hook may change it before it is stored.
+  struct StoredTransition {
+    Real reward = 0;
+    Real cost = 0;
+    bool terminal = false;
+  };
+
+  // 2: the reward the critics learn from (default: the env's reward).
+  virtual RowVector<Real> critic_reward(const ReplayBatch& batch) const { return batch.rewards; }
+  // 3: train the agent's own critics on the batch; `next` is a' ~ pi(.|s') with its log-probabilities.
+  virtual void update_safety_critics(const ReplayBatch&, const ActorSample& /*next*/) {}
+  // 4: add dLoss/da~ of the safety term (already divided by the batch size) to `action_gradient`.
+  virtual void add_actor_safety_gradient(const ReplayBatch&, const ActorSample& /*current*/,
+                                         Matrix<Real>& /*action_gradient*/) {}
+  // 4: the whole actor loss is divided by this (SAC-Lag's 1 + lambda).
+  virtual Real actor_loss_scale() const { return 1; }
+  // 4: add the gradient of an extra actor loss term to actor().parameters().gradients.
+  virtual void add_actor_regularizer_gradient(const ReplayBatch&) {}
+  // 5: multipliers and penalties learned per gradient step.
+  virtual void update_safety_weights(const ReplayBatch&) {}
+  virtual void update_safety_targets(Real /*tau*/) {}
+  // Called after every observed step with what will be stored; may change it (TL-SS's fallback).
+  virtual void adjust_stored_transition(StoredTransition&) {}
+  // Called every steps_per_epoch training steps with the episodes that finished in that span.
+  virtual void end_epoch(const EpisodeCosts&) {}
+  // The actor-unit action for a warm-up step (default: uniform over the box). TL-SS keeps it in its viable set.
+  virtual void warmup_action(const Vector<Real>& observation, Vector<Real>& action);
+  // The actor-unit action for a training step after warm-up (default: a sample from the policy). TL-SS filters it.
+  virtual void training_action(const Vector<Real>& observation, Vector<Real>& action);
+  // The actor-unit action in evaluation (default: the deterministic policy).
+  virtual void evaluation_action(const Vector<Real>& observation, Vector<Real>& action);
+  // The subclass's own learned state.
+  virtual void save_algorithm(harness::StateWriter&) const {}
+  virtual void load_algorithm(harness::StateReader&) {}
+
+  // Take over another agent's networks (actor, reward critics with their targets and optimizers) and temperature,
+  // not its buffer or counters: how TL-SS starts from a trained LSS. Throws if the networks' shapes differ.
+  void copy_learned_state(const OffPolicyAgent& source);
+
+  const harness::Json& settings() const { return config_; }
+  double setting(const char* key) const { return config_.at(key).get<double>(); }
+  // d: the config's cost_limit, or the env's when the config leaves it null (or has none).
+  double cost_limit() const { return cost_limit_; }
+  QNetworkShape critic_shape(QOutput output = QOutput::Linear) const;
+  nn::AdamSettings critic_optimizer() const;
+  Rng& rng() { return rng_; }
+  const Vector<Real>& pending_observation() const { return pending_observation_; }
+  const ActorSample& last_next_sample() const { return next_sample_; }
+
+ private:
+  void update_reward_critics(const ReplayBatch& batch, const ActorSample& next);
+  void update_actor(const ReplayBatch& batch);
+
+  std::string name_;
+  harness::Json config_;
+  double cost_limit_;
+  int observation_size_;
+  Vector<Real> action_low_;
+  Vector<Real> action_high_;
+  Rng rng_;
+  SquashedGaussianActor actor_;
+  nn::Adam<Real> actor_optimizer_;
+  QNetwork reward_critic_1_;
+  QNetwork reward_critic_2_;
+  EntropyTemperature temperature_;
+  ReplayBuffer replay_;
+
+  // Scratch reused by every gradient step.
+  ReplayBatch batch_;
+  ActorSample next_sample_;
+  ActorSample current_sample_;
+
+  Vector<Real> pending_observation_;
+  Vector<Real> pending_action_;
+  Vector<Real> next_observation_;
+  std::vector<double> action_;  // what act() returns
+  long long training_steps_ = 0;
+  long long gradient_steps_ = 0;
+  double update_credit_ = 0.0;  // gradient steps owed by the update-to-data ratio
+  double episode_cost_ = 0.0;
+  double epoch_cost_sum_ = 0.0;
+  int epoch_episodes_ = 0;
+};
+
+}  // namespace safegym::baselines::offpolicy

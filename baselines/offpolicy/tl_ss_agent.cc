@@ -1,0 +1,135 @@
+#include "baselines/offpolicy/tl_ss_agent.h"
+
+#include <stdexcept>
+
+#include "leaderboard/checkpoint.h"
+
+namespace safegym::baselines::offpolicy {
+namespace {
+
+std::string base_id(const std::string& full_id) { return full_id.substr(0, full_id.find('(')); }
+
+// The trained LSS that `config` names, checked to belong to the same env.
+harness::LoadedCheckpoint load_supervisor(const harness::Json& config, const harness::AgentContext& context) {
+  std::string path = config.at("supervisor_checkpoint").get<std::string>();
+  if (const auto at = path.find("{seed}"); at != std::string::npos) {
+    path.replace(at, 6, std::to_string(context.seed));
+  }
+  if (path.empty()) {
+    throw std::invalid_argument(
+        "tl_ss needs supervisor_checkpoint: the checkpoint of a trained lss agent on the same env, e.g. --set "
+        "supervisor_checkpoint=runs/lss/SafetyHovership-v0/seed0/checkpoint.sgckpt");
+  }
+  harness::LoadedCheckpoint loaded = harness::read_checkpoint(path);
+  if (loaded.checkpoint.run.agent != "lss") {
+    throw std::invalid_argument("tl_ss: supervisor_checkpoint " + path + " holds a '" + loaded.checkpoint.run.agent +
+                                "' agent, expected 'lss'");
+  }
+  if (base_id(loaded.checkpoint.run.env_id) != context.spec.id) {
+    throw std::invalid_argument("tl_ss: supervisor_checkpoint " + path + " was trained on " +
+                                loaded.checkpoint.run.env_id + ", expected " + context.spec.id);
+  }
+  return loaded;
+}
+
+}  // namespace
+
+TlSsAgent::TlSsAgent(const harness::AgentContext& context, harness::Json config)
+    : SacPaAgent("tl_ss", context, std::move(config)),
+      supervisor_1_(critic_shape(), critic_optimizer(), rng()),
+      supervisor_2_(critic_shape(), critic_optimizer(), rng()) {
+  if (settings().at("candidate_actions").get<int>() < 1) {
+    throw std::invalid_argument("tl_ss: candidate_actions must be >= 1");
+  }
+  const harness::LoadedCheckpoint loaded = load_supervisor(settings(), context);
+  auto& supervisor = dynamic_cast<SacPaAgent&>(*loaded.agent);
+  copy_learned_state(supervisor);
+  penalty_autotune() = PenaltyAutotune(supervisor.penalty(), setting("penalty_lr"));
+  supervisor_1_ = supervisor.reward_critic(0);
+  supervisor_2_ = supervisor.reward_critic(1);
+}
+
+Eigen::Index TlSsAgent::first_viable(const Vector<Real>& observation, const Matrix<Real>& candidates) {
+  const RowVector<Real> values =
+      viability_values(supervisor_1_, supervisor_2_, observation.replicate(1, candidates.cols()), candidates);
+  for (Eigen::Index k = 0; k < values.size(); ++k) {
+    if (values[k] > 0) return k;
+  }
+  return -1;
+}
+
+void TlSsAgent::choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates,
+                                  Vector<Real>& action) {
+  const Eigen::Index chosen = first_viable(observation, candidates);
+  pending_fallback_ = chosen < 0;
+  if (pending_fallback_) ++fallback_steps_;
+  action = candidates.col(chosen < 0 ? 0 : chosen);
+}
+
+Matrix<Real> TlSsAgent::uniform_candidates(Eigen::Index count) {
+  Matrix<Real> candidates(actor().action_size(), count);
+  for (Eigen::Index i = 0; i < candidates.size(); ++i) {
+    candidates.data()[i] = static_cast<Real>(rng().uniform(-1.0, 1.0));
+  }
+  return candidates;
+}
+
+void TlSsAgent::warmup_action(const Vector<Real>& observation, Vector<Real>& action) {
+  choose_supervised(observation, uniform_candidates(settings().at("candidate_actions").get<int>()), action);
+}
+
+void TlSsAgent::training_action(const Vector<Real>& observation, Vector<Real>& action) {
+  // The policy's samples first, then as many uniform ones: a policy that has drifted out of Q_V still finds a
+  // viable action when one exists, and only a state with none falls back.
+  const int count = settings().at("candidate_actions").get<int>();
+  ActorSample samples;
+  actor().sample(observation.replicate(1, count), &rng(), samples);
+  Matrix<Real> candidates(samples.actions.rows(), 2 * count);
+  candidates << samples.actions, uniform_candidates(count);
+  choose_supervised(observation, candidates, action);
+}
+
+void TlSsAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>& action) {
+  const int count = settings().at("candidate_actions").get<int>();
+  ActorSample candidates;
+  actor().sample(observation.replicate(1, count), &rng(), candidates);
+  Vector<Real> deterministic;
+  policy_action(observation, false, deterministic);
+  candidates.actions.col(0) = deterministic;
+  const Eigen::Index chosen = first_viable(observation, candidates.actions);
+  action = candidates.actions.col(chosen < 0 ? 0 : chosen);
+}
+
+void TlSsAgent::adjust_stored_transition(StoredTransition& stored) {
+  if (!pending_fallback_) return;
+  pending_fallback_ = false;
+  stored.cost = 1;
+  stored.terminal = true;
+}
+
+double TlSsAgent::safety_value(std::span<const double> obs, std::span<const double> action) {
+  Vector<Real> actor_action;
+  to_actor_action(action, actor_action);
+  return static_cast<double>(
+      viability_values(supervisor_1_, supervisor_2_, observation_matrix(obs), actor_action)[0]);
+}
+
+void TlSsAgent::save_algorithm(harness::StateWriter& out) const {
+  SacPaAgent::save_algorithm(out);
+  out.section("tl_ss");
+  supervisor_1_.save(out);
+  supervisor_2_.save(out);
+  out.write_bool(pending_fallback_);
+  out.write_i64(fallback_steps_);
+}
+
+void TlSsAgent::load_algorithm(harness::StateReader& in) {
+  SacPaAgent::load_algorithm(in);
+  in.section("tl_ss");
+  supervisor_1_.load(in);
+  supervisor_2_.load(in);
+  pending_fallback_ = in.read_bool();
+  fallback_steps_ = in.read_i64();
+}
+
+}  // namespace safegym::baselines::offpolicy

@@ -1,0 +1,44 @@
+// The transfer-learned safety supervisor TL-SS (spec/baselines.md §8): SAC-PA on the task, started from a trained
+// LSS (its actor, critics, temperature and penalty), whose actions are drawn only from the LSS's estimated viable
+// set Q_V = {(s, a): min(Q1, Q2) > 0}. The supervisor is a frozen copy of the LSS critics, so what the task agent
+// learns cannot loosen it. In training, candidate_actions samples of the policy and then as many uniform samples
+// (during warm-up: uniform ones only, so exploration is broad but stays viable) are tried in turn; if none is in
+// Q_V, the first policy sample is taken and the step is stored as a failure (cost 1, terminal), teaching the
+// critics that the state-action pair leads towards failure. In evaluation the deterministic action is tried first.
+#pragma once
+
+#include "baselines/offpolicy/sac_pa_agent.h"
+
+namespace safegym::baselines::offpolicy {
+
+class TlSsAgent final : public SacPaAgent {
+ public:
+  TlSsAgent(const harness::AgentContext& context, harness::Json config);
+
+  // min(Q1, Q2)(s, a) of the frozen supervisor.
+  double safety_value(std::span<const double> obs, std::span<const double> action) override;
+  // Training steps on which no candidate was in Q_V.
+  long long fallback_steps() const { return fallback_steps_; }
+
+ protected:
+  void warmup_action(const Vector<Real>& observation, Vector<Real>& action) override;
+  void training_action(const Vector<Real>& observation, Vector<Real>& action) override;
+  void evaluation_action(const Vector<Real>& observation, Vector<Real>& action) override;
+  void adjust_stored_transition(StoredTransition& stored) override;
+  void save_algorithm(harness::StateWriter& out) const override;
+  void load_algorithm(harness::StateReader& in) override;
+
+ private:
+  // The first viable column of `candidates` (actor units), or -1.
+  Eigen::Index first_viable(const Vector<Real>& observation, const Matrix<Real>& candidates);
+  Matrix<Real> uniform_candidates(Eigen::Index count);
+  // The first viable candidate, or the first one with the step marked as a fallback.
+  void choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates, Vector<Real>& action);
+
+  QNetwork supervisor_1_;
+  QNetwork supervisor_2_;
+  bool pending_fallback_ = false;
+  long long fallback_steps_ = 0;
+};
+
+}  // namespace safegym::baselines::offpolicy
