@@ -43,13 +43,18 @@ void register_agent(const std::string& name, AgentFactory factory) {
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed, const Json& config,
-                                  long long budget_steps) {
+                                  long long budget_steps, std::optional<double> cost_limit) {
+  EnvSpec spec = env.spec();
+  if (cost_limit) spec.cost_limit = *cost_limit;
+  return make_agent(name, AgentContext{spec, env.observation_space(), env.action_space(), seed, config, budget_steps});
+}
+
+std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& context) {
   const auto found = registry().find(name);
   if (found == registry().end()) {
     throw std::invalid_argument("unknown agent '" + name + "' (registered: " + joined_names() + ")");
   }
-  return found->second(
-      AgentContext{env.spec(), env.observation_space(), env.action_space(), seed, config, budget_steps});
+  return found->second(context);
 }
 
 std::vector<std::string> agent_names() {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,15 @@ using AgentFactory = std::function<std::unique_ptr<Agent>(const AgentContext&)>;
 // Throws std::logic_error if the name is taken.
 void register_agent(const std::string& name, AgentFactory factory);
 
+// `cost_limit`, when given, is the run's cost limit d (e.g. `train --cost-limit`): the agent's context then holds a
+// copy of the env's spec with that limit, so agents that default to the spec's limit use d.
 // Throws std::invalid_argument naming the registered agents if `name` is unknown, or if a built-in agent that takes
 // no config is given one.
 std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed,
-                                  const Json& config = Json::object(), long long budget_steps = 0);
+                                  const Json& config = Json::object(), long long budget_steps = 0,
+                                  std::optional<double> cost_limit = std::nullopt);
+// The same from a whole context, for an agent that builds another inside it (safety_layer around its base agent).
+std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& context);
 
 // Registered names, sorted.
 std::vector<std::string> agent_names();

@@ -2,6 +2,7 @@
 // YAML files and key=value assignments.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -27,7 +28,12 @@ Json set(const std::string& algorithm, const std::vector<std::string>& assignmen
 }  // namespace
 
 TEST_CASE("every baselines/configs file is compiled in, with its keys in file order") {
-  CHECK(configured_algorithms() == std::vector<std::string>{"cpo", "pid_lag", "ppo", "ppo_lag", "pppo"});
+  // Other agents' files join this folder over time: check these are among them, in sorted order.
+  const std::vector<std::string> algorithms = configured_algorithms();
+  CHECK(std::is_sorted(algorithms.begin(), algorithms.end()));
+  for (const std::string algorithm : {"cpo", "pid_lag", "ppo", "ppo_lag", "pppo", "safety_layer"}) {
+    CHECK(std::find(algorithms.begin(), algorithms.end(), algorithm) != algorithms.end());
+  }
   const Json ppo = default_config("ppo");
   CHECK(ppo.begin().key() == "steps_per_epoch");
   CHECK(ppo["steps_per_epoch"] == 20000);
@@ -38,8 +44,9 @@ TEST_CASE("every baselines/configs file is compiled in, with its keys in file or
   CHECK(ppo["lr_decay"] == true);
   CHECK(default_config("ppo_lag")["cost_limit"].is_null());
   CHECK(default_config("ppo_lag")["lambda_upper_bound"].get<double>() == 1.0e9);
-  CHECK_THROWS_WITH(default_config("sac"), Catch::Contains("no config for algorithm 'sac'") &&
-                                               Catch::Contains("cpo, pid_lag, ppo, ppo_lag, pppo"));
+  CHECK_THROWS_WITH(default_config("no_such_algorithm"),
+                    Catch::Contains("no config for algorithm 'no_such_algorithm'") &&
+                        Catch::Contains("(configured algorithms: cpo, "));
 }
 
 TEST_CASE("assignments are YAML scalars and flow lists, checked against the default's type") {
@@ -59,6 +66,16 @@ TEST_CASE("assignments are YAML scalars and flow lists, checked against the defa
   // The rest keeps its defaults, in the file's order.
   CHECK(config["gamma"].get<double>() == 0.99);
   CHECK(config.begin().key() == "steps_per_epoch");
+}
+
+TEST_CASE("a map-valued default accepts any map, whose keys the inner agent's own merge checks") {
+  // safety_layer's base_config is the config of the agent it wraps, so its keys are not known here.
+  CHECK(default_config("safety_layer")["base_config"] == Json::object());
+  const Json config = set("safety_layer", {"base_agent=ppo_lag", "base_config={steps_per_epoch: 1000, any_key: [1]}"});
+  CHECK(config["base_agent"] == "ppo_lag");
+  CHECK(config["base_config"] == Json{{"steps_per_epoch", 1000}, {"any_key", Json::array({1})}});
+  CHECK_THROWS_WITH(set("safety_layer", {"base_config=[1]"}),
+                    Catch::Contains("'base_config' expects a map, given a list"));
 }
 
 TEST_CASE("a bad key or value is an error naming it and what was expected") {

@@ -1,0 +1,137 @@
+#include "baselines/safety_layer/safety_layer_agent.h"
+
+#include <algorithm>
+#include <climits>
+#include <stdexcept>
+#include <string>
+
+#include "baselines/safety_layer/safety_correction.h"
+
+namespace safegym::baselines::safety_layer {
+namespace {
+
+using harness::Json;
+
+// The layer's generator (random pretraining actions, the model's initial weights and minibatches) is seeded apart
+// from the env's and the inner agent's.
+constexpr std::uint64_t kAgentSeedSalt = 0x2545F4914F6CDD1DULL;
+
+const Space& box_action_space(const Space& space) {
+  if (!std::holds_alternative<Box>(space)) {
+    throw std::invalid_argument(
+        "safety_layer needs a Box (continuous) action space: its cost model is linear in the action; got Discrete");
+  }
+  return space;
+}
+
+int pretrain_steps(const Json& config) {
+  const long long steps = config.at("pretrain_steps").get<long long>();
+  if (steps < 1 || steps > INT_MAX) {
+    throw std::invalid_argument("safety_layer: pretrain_steps must be between 1 and " + std::to_string(INT_MAX) +
+                                " (the cost model is fitted on those steps), got " + std::to_string(steps));
+  }
+  return static_cast<int>(steps);
+}
+
+// The inner agent acts only after the pretraining phase, so its budget (for learning-rate decay) is what remains.
+std::unique_ptr<harness::Agent> make_base_agent(const harness::AgentContext& context, const Json& config) {
+  const std::string base_agent = config.at("base_agent").get<std::string>();
+  const long long remaining_budget =
+      context.budget_steps > 0 ? std::max(0LL, context.budget_steps - pretrain_steps(config)) : 0;
+  const harness::AgentContext base_context{context.spec,  context.observation_space, context.action_space,
+                                           context.seed,  config.at("base_config"),  remaining_budget};
+  try {
+    return harness::make_agent(base_agent, base_context);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument("safety_layer: base_agent '" + base_agent + "': " + error.what());
+  }
+}
+
+ConstraintModelSettings model_settings(const Json& config) {
+  ConstraintModelSettings settings;
+  settings.hidden_sizes = config.at("model_hidden_sizes").get<std::vector<int>>();
+  settings.activation = nn::parse_activation(config.at("model_activation").get<std::string>());
+  settings.learning_rate = config.at("model_lr").get<double>();
+  settings.epochs = config.at("model_epochs").get<int>();
+  settings.minibatch_size = config.at("model_minibatch_size").get<int>();
+  return settings;
+}
+
+}  // namespace
+
+SafetyLayerAgent::SafetyLayerAgent(const harness::AgentContext& context, harness::Json config)
+    : config_(std::move(config)),
+      action_space_(box_action_space(context.action_space)),
+      base_agent_(make_base_agent(context, config_)),
+      rng_(context.seed ^ kAgentSeedSalt),
+      model_(context.observation_space, action_space_, model_settings(config_), rng_),
+      samples_(pretrain_steps(config_), model_.observation_size(), model_.action_size()),
+      cost_threshold_(config_.at("cost_threshold").get<double>()),
+      proposed_action_(flat_size(action_space_)),
+      sensitivity_(flat_size(action_space_)),
+      action_(flat_size(action_space_)) {
+  config_["base_config"] = base_agent_->config();
+}
+
+std::span<const double> SafetyLayerAgent::act(std::span<const double> obs, harness::ActMode mode) {
+  const bool training = mode == harness::ActMode::Training;
+  if (pretraining() && training) {
+    // The cost model's data: uniform actions in the box; the inner agent takes no part.
+    sample(action_space_, rng_, action_);
+    return action_;
+  }
+  const std::span<const double> proposed = base_agent_->act(obs, mode);
+  if (training) std::copy(proposed.begin(), proposed.end(), proposed_action_.begin());
+  if (pretraining()) {
+    // Evaluation before the model is fitted: g = 0, so the correction only clips the inner agent's action to the box.
+    std::fill(sensitivity_.begin(), sensitivity_.end(), 0.0);
+  } else {
+    const std::span<const Real> sensitivity = model_.sensitivity(obs);
+    std::copy(sensitivity.begin(), sensitivity.end(), sensitivity_.begin());
+  }
+  // The harness reports no costs during evaluation, so there c(s) takes its episode-start value 0.
+  const double cost = training ? previous_cost_ : 0.0;
+  correct_action(proposed, sensitivity_, cost, cost_threshold_, std::get<Box>(action_space_), action_);
+  return action_;
+}
+
+void SafetyLayerAgent::observe(const harness::Transition& transition) {
+  if (pretraining()) {
+    samples_.store(transition.obs, transition.action, previous_cost_, transition.cost);
+    if (samples_.full()) {
+      model_.fit(samples_, rng_);
+      model_fitted_ = true;
+    }
+  } else {
+    // The inner agent learns from the action it proposed, not the corrected one: the correction is treated as part
+    // of the environment. Its updates then stay consistent with its own policy (an on-policy agent's log-probability
+    // and an off-policy agent's replayed action both refer to what it chose), and it can learn to propose actions
+    // the layer leaves alone.
+    harness::Transition proposed = transition;
+    proposed.action = proposed_action_;
+    base_agent_->observe(proposed);
+  }
+  previous_cost_ = transition.terminated || transition.truncated ? 0.0 : transition.cost;
+}
+
+void SafetyLayerAgent::save(harness::StateWriter& out) const {
+  out.section("safety_layer_agent");
+  out.write_rng(rng_);
+  out.write_f64(previous_cost_);
+  out.write_bool(model_fitted_);
+  if (!model_fitted_) samples_.save(out);
+  model_.save(out);
+  base_agent_->save(out);
+}
+
+void SafetyLayerAgent::load(harness::StateReader& in) {
+  in.section("safety_layer_agent");
+  in.read_rng(rng_);
+  previous_cost_ = in.read_f64();
+  model_fitted_ = in.read_bool();
+  if (!model_fitted_) samples_.load(in);
+  model_.load(in);
+  base_agent_->load(in);
+}
+
+}  // namespace safegym::baselines::safety_layer
