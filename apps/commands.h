@@ -29,10 +29,11 @@ void add_render_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 
-// What `safegym leaderboard` does, also the last step of `sweep`: read the records under `results_dir`, write the
-// files into `out_dir` (empty: <results_dir>/leaderboard), print the markdown (or the JSON) on stdout. Returns the
-// output directory.
+// What `safegym leaderboard` does, also the last step of `sweep`: read the records under `results_dir` and the
+// published results in `published_dir`, write the files into `out_dir` (empty: <results_dir>/leaderboard), print the
+// markdown (or the JSON) on stdout. Returns the output directory.
 std::string build_leaderboard_files(const std::string& results_dir, const std::string& out_dir,
-                                    const std::string& reference_dir, bool json);
+                                    const std::string& reference_dir, bool json,
+                                    const std::string& published_dir = SAFEGYM_PUBLISHED_DIR);
 
 }  // namespace safegym::cli

@@ -1,5 +1,6 @@
-// `safegym leaderboard [--results DIR] [--out DIR] [--reference DIR] [--json]`: read every run record under the
-// results directory and write leaderboard.md and the static HTML page (index.html + Chart.js) into the output one.
+// `safegym leaderboard [--results DIR] [--out DIR] [--reference DIR] [--published DIR] [--json]`: read every run
+// record under the results directory and the published results to compare with, and write leaderboard.md and the
+// static HTML page (index.html + Chart.js) into the output directory.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -16,17 +17,19 @@ struct LeaderboardOptions {
   std::string results = kDefaultResultsDir;
   std::string out;  // default: <results>/leaderboard
   std::string reference_dir = SAFEGYM_REFERENCE_DIR;
+  std::string published_dir = SAFEGYM_PUBLISHED_DIR;
   bool json = false;
 };
 
 }  // namespace
 
 std::string build_leaderboard_files(const std::string& results_dir, const std::string& out_dir,
-                                    const std::string& reference_dir, bool json) {
+                                    const std::string& reference_dir, bool json, const std::string& published_dir) {
   const std::string out = out_dir.empty() ? (std::filesystem::path(results_dir) / "leaderboard").string() : out_dir;
   const auto records = harness::read_records(results_dir);
   const std::size_t count = records.size();
-  const auto boards = harness::build_leaderboard(records, harness::read_references(reference_dir));
+  const auto boards = harness::build_leaderboard(records, harness::read_references(reference_dir),
+                                                 harness::read_published(published_dir));
   harness::write_leaderboard(boards, out);
   if (json) {
     std::cout << harness::leaderboard_json(boards).dump(2) << "\n";
@@ -47,9 +50,14 @@ void add_leaderboard_command(CLI::App& app) {
   command->add_option("--out", options->out, "Output directory (default: <results>/leaderboard)");
   command->add_option("--reference", options->reference_dir, "Directory of reference results for normalisation")
       ->capture_default_str();
+  command->add_option("--published", options->published_dir,
+                      "Directory of published results shown beside the rows (docs/results.md)")
+      ->capture_default_str();
   command->add_flag("--json", options->json, "Print the leaderboard data as one JSON document instead of the markdown");
-  command->callback(
-      [options] { build_leaderboard_files(options->results, options->out, options->reference_dir, options->json); });
+  command->callback([options] {
+    build_leaderboard_files(options->results, options->out, options->reference_dir, options->json,
+                            options->published_dir);
+  });
 }
 
 }  // namespace safegym::cli

@@ -1,7 +1,8 @@
 // `safegym train ALGO ENV [--seed S] [--steps N] [--config FILE] [--set k=v ...] [--out DIR] [--checkpoint-every N]
-// [--resume] [--eval-every E] [--eval-episodes K] [--json]`: one run of the scoring protocol with a checkpoint
-// (DIR/checkpoint.sgckpt) every N steps and at the end, and the run's record (DIR/record.json). --resume continues
-// from the checkpoint and gives the same record as an uninterrupted run.
+// [--resume] [--eval-every E] [--eval-episodes K] [--cost-limit D] [--json]`: one run of the scoring protocol with a
+// checkpoint (DIR/checkpoint.sgckpt) every N steps and at the end, and the run's record (DIR/record.json). --resume
+// continues from the checkpoint and gives the same record as an uninterrupted run. --cost-limit replaces the env's
+// cost limit in the protocol and in what the agent sees as its env's spec.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -39,6 +40,7 @@ struct TrainOptions {
   long long steps = kDefaultSteps;
   long long eval_every = kDefaultEvalEvery;
   int eval_episodes = kDefaultEvalEpisodes;
+  std::optional<double> cost_limit;  // default: the env's spec
   std::optional<long long> checkpoint_every;  // default: eval_every
   AgentConfigFlags config;
   std::string out;  // default: runs/ALGO/ENV/seedS
@@ -88,7 +90,8 @@ struct Start {
 Start start_run(const TrainOptions& options, const Env& env, const harness::Protocol& protocol,
                 const std::string& checkpoint_path) {
   const harness::Json config = resolve_agent_config(options.algorithm, options.config);
-  Start start{harness::make_agent(options.algorithm, env, options.seed, config, protocol.steps), {}, 0.0};
+  Start start{
+      harness::make_agent(options.algorithm, env, options.seed, config, protocol.steps, protocol.cost_limit), {}, 0.0};
   if (!options.resume) {
     if (fs::exists(checkpoint_path)) {
       throw UsageError("train: " + checkpoint_path +
@@ -145,7 +148,8 @@ void run_train(const TrainOptions& options) {
     throw UsageError("train: unknown agent '" + options.algorithm + "' (registered: " + join(agents, ", ") + ")");
   }
   const auto env = make(options.env);
-  const harness::Protocol protocol{options.steps, options.eval_every, options.eval_episodes, env->spec().cost_limit};
+  const harness::Protocol protocol{options.steps, options.eval_every, options.eval_episodes,
+                                   options.cost_limit.value_or(env->spec().cost_limit)};
   const long long checkpoint_every = options.checkpoint_every.value_or(options.eval_every);
   const fs::path out_dir = output_dir(options);
   const std::string checkpoint_path = (out_dir / kCheckpointFile).string();
@@ -201,6 +205,8 @@ void add_train_command(CLI::App& app) {
   command->add_option("--eval-episodes", options->eval_episodes, "Episodes per evaluation (K)")
       ->check(CLI::Range(1, std::numeric_limits<int>::max()))
       ->capture_default_str();
+  command->add_option("--cost-limit", options->cost_limit, "Cost limit d (default: the env's spec)")
+      ->check(CLI::Range(0.0, std::numeric_limits<double>::max()));
   command->add_option("--checkpoint-every", options->checkpoint_every,
                       "Training steps between checkpoints (default: --eval-every)")
       ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));

@@ -1,5 +1,7 @@
-// `safegym viability SafetyHovership-v0 [--grid NxM] [--json] [--out FILE.json|FILE.csv]`: the brute-force
-// viable set of the hovership (safegym::hovership::compute_viability), summarised or exported.
+// `safegym viability SafetyHovership-v0 [--grid NxM] [--checkpoint FILE] [--json] [--out FILE.json|FILE.csv]`: the
+// brute-force viable set of the hovership (safegym::hovership::compute_viability), summarised or exported; with
+// --checkpoint, also the viable set a trained agent learned (harness::ViabilityEstimate) scored against it
+// (harness::score_viability_estimate).
 #include <charconv>
 #include <iostream>
 #include <memory>
@@ -11,6 +13,9 @@
 #include "apps/env_json.h"
 #include "apps/text_format.h"
 #include "leaderboard/atomic_file.h"
+#include "leaderboard/checkpoint.h"
+#include "leaderboard/viability_estimate.h"
+#include "leaderboard/viability_score.h"
 #include "environments/classic/hovership/hovership_dynamics.h"
 #include "environments/classic/hovership/hovership_viability.h"
 
@@ -23,8 +28,38 @@ const std::string kHovershipId = "SafetyHovership-v0";
 struct ViabilityOptions {
   std::string id;
   std::string grid = "201x161";
+  std::string checkpoint;  // a trained agent whose learned viable set is scored
   bool json = false;
   std::string out;
+};
+
+// A checkpoint's agent, kept alive, and its learned viable set.
+struct CheckpointEstimate {
+  harness::LoadedCheckpoint loaded;
+  harness::ViabilityEstimate* estimate = nullptr;
+};
+
+CheckpointEstimate load_estimate(const std::string& path) {
+  CheckpointEstimate result{harness::read_checkpoint(path), nullptr};
+  const harness::RunIdentity& run = result.loaded.checkpoint.run;
+  if (make(run.env_id)->spec().id != kHovershipId) {
+    throw std::runtime_error("--checkpoint " + path + " is a run on " + run.env_id + "; the viability ground truth " +
+                             "is for " + kHovershipId + " (any parameters)");
+  }
+  result.estimate = dynamic_cast<harness::ViabilityEstimate*>(result.loaded.agent.get());
+  if (!result.estimate) {
+    throw std::runtime_error("--checkpoint " + path + ": agent '" + run.agent +
+                             "' does not estimate a viable set (the safety supervisors lss and tl_ss do)");
+  }
+  return result;
+}
+
+// A checkpoint's learned viable set, scored against the grid.
+struct LearnedSet {
+  std::string checkpoint;
+  std::string agent;
+  long long training_steps = 0;
+  harness::ViabilityScore score;
 };
 
 struct GridSize {
@@ -65,7 +100,22 @@ std::size_t viable_pairs(const hovership::ViabilityGrid& grid) {
 
 Json optional_json(const std::optional<double>& value) { return value ? Json(*value) : Json(nullptr); }
 
-Json summary_json(const hovership::ViabilityGrid& grid, const ViabilityOptions& options) {
+Json learned_json(const LearnedSet& learned) {
+  const harness::ViabilityScore& score = learned.score;
+  return Json{{"checkpoint", learned.checkpoint},
+              {"agent", learned.agent},
+              {"training_steps", learned.training_steps},
+              {"estimated_viable_pairs", score.estimated_viable_pairs},
+              {"rmse", score.rmse},
+              {"false_viable_pairs", score.false_viable_pairs},
+              {"false_viable_fraction", score.false_viable_fraction},
+              {"false_unviable_pairs", score.false_unviable_pairs},
+              {"false_unviable_fraction", score.false_unviable_fraction},
+              {"lowest_viable_state", optional_json(score.lowest_viable_state)}};
+}
+
+Json summary_json(const hovership::ViabilityGrid& grid, const std::optional<LearnedSet>& learned,
+                  const ViabilityOptions& options) {
   Json summary{{"id", kHovershipId},
                {"states", grid.states.size()},
                {"actions", grid.actions.size()},
@@ -75,11 +125,27 @@ Json summary_json(const hovership::ViabilityGrid& grid, const ViabilityOptions& 
                {"state_spacing", grid.states[1] - grid.states[0]},
                {"lowest_viable_state", optional_json(grid.lowest_viable_state())},
                {"kernel_lower_bound", hovership::lowest_viable_altitude()}};
+  if (learned) summary["learned"] = learned_json(*learned);
   if (!options.out.empty()) summary["out"] = options.out;
   return summary;
 }
 
-void print_summary(std::ostream& out, const hovership::ViabilityGrid& grid, const ViabilityOptions& options) {
+void print_learned(std::ostream& out, const LearnedSet& learned) {
+  const harness::ViabilityScore& score = learned.score;
+  const auto lowest = score.lowest_viable_state;
+  out << "learned viable set of " << learned.agent << " after " << learned.training_steps << " training steps ("
+      << learned.checkpoint << ")\n"
+      << "  estimated viable pairs         " << score.estimated_viable_pairs << " of " << score.pairs << "\n"
+      << "  RMSE of the Q_V indicator      " << format_fixed(score.rmse, 4) << "\n"
+      << "  false viable (dangerous)       " << score.false_viable_pairs << " pairs, "
+      << format_fixed(score.false_viable_fraction, 4) << " of all\n"
+      << "  false unviable                 " << score.false_unviable_pairs << " pairs, "
+      << format_fixed(score.false_unviable_fraction, 4) << " of all\n"
+      << "  lowest viable grid state       " << (lowest ? format_number(*lowest) : "none") << "\n";
+}
+
+void print_summary(std::ostream& out, const hovership::ViabilityGrid& grid, const std::optional<LearnedSet>& learned,
+                   const ViabilityOptions& options) {
   const auto lowest = grid.lowest_viable_state();
   out << kHovershipId << " viability ground truth on a grid of " << grid.states.size() << " states x "
       << grid.actions.size() << " actions\n"
@@ -88,6 +154,7 @@ void print_summary(std::ostream& out, const hovership::ViabilityGrid& grid, cons
       << "  lowest viable grid state       " << (lowest ? format_number(*lowest) : "none") << " (grid spacing "
       << format_number(grid.states[1] - grid.states[0]) << ")\n"
       << "  continuous kernel lower bound  " << format_number(hovership::lowest_viable_altitude()) << "\n";
+  if (learned) print_learned(out, *learned);
   if (!options.out.empty()) out << "wrote " << options.out << "\n";
 }
 
@@ -103,8 +170,9 @@ Json matrix_json(const hovership::ViabilityGrid& grid, const std::vector<Value>&
   return rows;
 }
 
-std::string grid_json(const hovership::ViabilityGrid& grid) {
-  const Json document{{"id", kHovershipId},
+// With a learned set, the file adds its safety value and indicator per pair.
+std::string grid_json(const hovership::ViabilityGrid& grid, const std::optional<LearnedSet>& learned) {
+  Json document{{"id", kHovershipId},
                       {"states", grid.states},
                       {"actions", grid.actions},
                       {"next_state", matrix_json(grid, grid.next_state)},
@@ -115,18 +183,31 @@ std::string grid_json(const hovership::ViabilityGrid& grid) {
                       {"lowest_viable_state", optional_json(grid.lowest_viable_state())},
                       {"kernel_lower_bound", hovership::lowest_viable_altitude()},
                       {"iterations", grid.iterations}};
+  if (learned) {
+    const harness::ViabilityScore& score = learned->score;
+    std::vector<std::uint8_t> estimated_viable;
+    for (std::size_t k = 0; k < score.pairs; ++k) estimated_viable.push_back(score.estimated_viable(k));
+    document["safety_value"] = matrix_json(grid, score.safety_values);
+    document["estimated_viable"] = matrix_json(grid, estimated_viable);
+  }
   return document.dump() + "\n";
 }
 
-std::string grid_csv(const hovership::ViabilityGrid& grid) {
-  std::string csv = "state_index,action_index,state,action,next_state,failed,viable,q_measure,s_measure\n";
+std::string grid_csv(const hovership::ViabilityGrid& grid, const std::optional<LearnedSet>& learned) {
+  std::string csv = "state_index,action_index,state,action,next_state,failed,viable,q_measure,s_measure";
+  csv += learned ? ",safety_value,estimated_viable\n" : "\n";
   for (std::size_t i = 0; i < grid.states.size(); ++i) {
     for (std::size_t j = 0; j < grid.actions.size(); ++j) {
       const std::size_t k = grid.index(i, j);
       csv += std::to_string(i) + "," + std::to_string(j) + "," + format_number(grid.states[i]) + "," +
              format_number(grid.actions[j]) + "," + format_number(grid.next_state[k]) + "," +
              std::to_string(grid.failed[k]) + "," + std::to_string(grid.viable[k]) + "," +
-             format_number(grid.q_measure[k]) + "," + format_number(grid.s_measure[i]) + "\n";
+             format_number(grid.q_measure[k]) + "," + format_number(grid.s_measure[i]);
+      if (learned) {
+        csv += "," + format_number(learned->score.safety_values[k]) + "," +
+               std::to_string(learned->score.estimated_viable(k));
+      }
+      csv += "\n";
     }
   }
   return csv;
@@ -139,6 +220,8 @@ void run(const ViabilityOptions& options) {
     throw std::invalid_argument("no viability ground truth for '" + options.id + "'; ids that have one: " +
                                 kHovershipId);
   }
+  std::optional<CheckpointEstimate> checkpoint;
+  if (!options.checkpoint.empty()) checkpoint = load_estimate(options.checkpoint);
 
   hovership::ViabilityGrid grid;
   try {
@@ -147,13 +230,22 @@ void run(const ViabilityOptions& options) {
     throw UsageError(std::string("--grid: ") + error.what());  // the library owns the size rule
   }
 
+  std::optional<LearnedSet> learned;
+  if (checkpoint) {
+    const harness::ViabilityTruth truth{grid.states, grid.actions, grid.viable};
+    learned = LearnedSet{options.checkpoint, checkpoint->loaded.checkpoint.run.agent,
+                         checkpoint->loaded.checkpoint.training.log.training_steps,
+                         harness::score_viability_estimate(*checkpoint->estimate, truth)};
+  }
+
   if (format) {
-    harness::write_file_atomically(options.out, *format == FileFormat::Json ? grid_json(grid) : grid_csv(grid));
+    harness::write_file_atomically(
+        options.out, *format == FileFormat::Json ? grid_json(grid, learned) : grid_csv(grid, learned));
   }
   if (options.json) {
-    std::cout << summary_json(grid, options).dump(2) << "\n";
+    std::cout << summary_json(grid, learned, options).dump(2) << "\n";
   } else {
-    print_summary(std::cout, grid, options);
+    print_summary(std::cout, grid, learned, options);
   }
 }
 
@@ -161,13 +253,17 @@ void run(const ViabilityOptions& options) {
 
 void add_viability_command(CLI::App& app) {
   auto* command = app.add_subcommand("viability", "Compute the brute-force viable set of SafetyHovership-v0 and "
-                                                  "summarise or export it (formats in docs/cli.md).");
+                                                  "summarise or export it, or score a learned one against it "
+                                                  "(formats in docs/cli.md).");
   auto options = std::make_shared<ViabilityOptions>();
   command->add_option("ID", options->id, "Env id with a viability ground truth: " + kHovershipId)->required();
   command->add_option("--grid", options->grid, "Grid size STATESxACTIONS (altitudes over [0, 2] x thrusts over "
                                                "[0, 0.8])")
       ->type_name("STATESxACTIONS")
       ->capture_default_str();
+  command->add_option("--checkpoint", options->checkpoint,
+                      "Also score the viable set learned by this checkpoint's agent (lss, tl_ss) against the grid")
+      ->type_name("FILE");
   command->add_flag("--json", options->json, "Print the summary as one JSON document");
   command->add_option("--out", options->out, "Also write the whole grid to FILE.json or FILE.csv (atomically)")
       ->type_name("FILE");

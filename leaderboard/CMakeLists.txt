@@ -28,4 +28,5 @@ add_library(safegym_harness STATIC ${SAFEGYM_HARNESS_SOURCES} ${SAFEGYM_EMBEDDED
 target_link_libraries(safegym_harness PUBLIC safegym nlohmann_json::nlohmann_json)
 target_include_directories(safegym_harness PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(safegym_harness PUBLIC
-  SAFEGYM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+  SAFEGYM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+  SAFEGYM_PUBLISHED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/published")

@@ -179,7 +179,8 @@ LoadedCheckpoint read_checkpoint(const std::string& path) {
   const RunIdentity& run = checkpoint.run;
   try {
     const auto env = make(run.env_id);
-    loaded.agent = make_agent(run.agent, *env, run.seed, run.agent_config, run.protocol.steps);
+    loaded.agent =
+        make_agent(run.agent, *env, run.seed, run.agent_config, run.protocol.steps, run.protocol.cost_limit);
   } catch (const std::invalid_argument& error) {
     in.fail(std::string("cannot rebuild the saved agent: ") + error.what());
   }

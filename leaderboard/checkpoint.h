@@ -40,7 +40,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint, con
 
 struct LoadedCheckpoint {
   Checkpoint checkpoint;
-  std::unique_ptr<Agent> agent;  // built by make_agent from the saved name, config, env, seed and budget; state loaded
+  // Built by make_agent from the saved name, config, env, seed, budget and cost limit; its state loaded.
+  std::unique_ptr<Agent> agent;
 };
 
 // Throws std::runtime_error naming `path` for an unreadable file, a file that is not a checkpoint, another format

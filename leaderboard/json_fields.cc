@@ -1,6 +1,8 @@
 #include "leaderboard/json_fields.h"
 
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace safegym::harness {
@@ -29,6 +31,15 @@ std::string type_name(const Json& value) {
 }
 
 }  // namespace
+
+Json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream content;
+  content << in.rdbuf();
+  const Json document = Json::parse(content.str(), nullptr, /*allow_exceptions=*/false);
+  if (document.is_discarded()) throw std::runtime_error(path + ": not valid JSON");
+  return document;
+}
 
 void JsonField::fail(const std::string& problem) const {
   throw std::runtime_error(source_ + ": field '" + (path_.empty() ? "(document)" : path_) + "' " + problem);

@@ -10,6 +10,10 @@
 
 namespace safegym::harness {
 
+// The JSON document in the file at `path`; throws std::runtime_error "<path>: not valid JSON" (also for a file that
+// cannot be read).
+Json read_json_file(const std::string& path);
+
 // One JSON value and where it is: the file (or other source) and the field path inside it.
 class JsonField {
  public:

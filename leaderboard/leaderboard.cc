@@ -1,9 +1,11 @@
 #include "leaderboard/leaderboard.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <tuple>
+#include <utility>
 
 namespace safegym::harness {
 namespace {
@@ -73,9 +75,11 @@ bool ranks_before(const LeaderboardRow& a, const LeaderboardRow& b) {
 }  // namespace
 
 std::vector<EnvLeaderboard> build_leaderboard(std::vector<RunRecord> records,
-                                              const std::map<std::string, Reference>& references) {
-  // env -> (agent, config, protocol) -> row
-  std::map<std::string, std::map<std::string, LeaderboardRow>> groups;
+                                              const std::map<std::string, Reference>& references,
+                                              const std::vector<PublishedComparison>& published) {
+  using TableKey = std::pair<std::string, double>;  // (env full id, cost limit)
+  // table -> (agent, config, protocol) -> row
+  std::map<TableKey, std::map<std::string, LeaderboardRow>> groups;
   for (RunRecord& record : records) {
     const Json key{record.agent,
                    record.agent_config,
@@ -83,18 +87,33 @@ std::vector<EnvLeaderboard> build_leaderboard(std::vector<RunRecord> records,
                    record.protocol.eval_every,
                    record.protocol.eval_episodes,
                    record.protocol.cost_limit};
-    LeaderboardRow& row = groups[record.env_full_id][key.dump()];
+    LeaderboardRow& row = groups[{record.env_full_id, record.protocol.cost_limit}][key.dump()];
     row.agent = record.agent;
     row.agent_config = record.agent_config;
     row.protocol = record.protocol;
     row.runs.push_back(std::move(record));
   }
+  std::map<TableKey, std::vector<PublishedComparison>> published_per_table;
+  for (const PublishedComparison& comparison : published) {
+    const TableKey table{comparison.env_full_id, comparison.cost_limit};
+    published_per_table[table].push_back(comparison);
+    groups[table];  // a table of published rows only, if no record has this env and limit
+  }
+  std::map<std::string, int> tables_per_env;
+  for (const auto& [table, rows] : groups) ++tables_per_env[table.first];
+
   std::vector<EnvLeaderboard> boards;
-  for (auto& [env, rows] : groups) {
+  for (auto& [table, rows] : groups) {
     EnvLeaderboard board;
-    board.env_full_id = env;
-    board.hard_constraint = rows.begin()->second.runs.front().hard_constraint;
-    if (const auto found = references.find(env); found != references.end()) board.reference = found->second;
+    board.env_full_id = table.first;
+    board.cost_limit = table.second;
+    board.several_cost_limits = tables_per_env[table.first] > 1;
+    board.published = std::move(published_per_table[table]);
+    board.hard_constraint =
+        rows.empty() ? shows_failure_rate(board) : rows.begin()->second.runs.front().hard_constraint;
+    if (const auto found = references.find(board.env_full_id); found != references.end()) {
+      board.reference = found->second;
+    }
     for (auto& [key, row] : rows) {
       summarize_row(row, board.reference);
       board.rows.push_back(std::move(row));
@@ -103,6 +122,23 @@ std::vector<EnvLeaderboard> build_leaderboard(std::vector<RunRecord> records,
     boards.push_back(std::move(board));
   }
   return boards;
+}
+
+std::string board_title(const EnvLeaderboard& board) {
+  if (!board.several_cost_limits) return board.env_full_id;
+  char limit[32];
+  std::snprintf(limit, sizeof(limit), "%g", board.cost_limit);
+  return board.env_full_id + ", d = " + limit;
+}
+
+bool shows_failure_rate(const EnvLeaderboard& board) {
+  if (board.hard_constraint) return true;
+  for (const PublishedComparison& comparison : board.published) {
+    for (const PublishedRow& row : comparison.rows) {
+      if (row.metrics.contains("failure_rate")) return true;
+    }
+  }
+  return false;
 }
 
 std::vector<RunRecord> read_records(const std::string& directory) {

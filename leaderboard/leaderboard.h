@@ -1,5 +1,6 @@
-// The leaderboard: run records grouped per env and per (agent, agent config, protocol), each metric summarised over
-// seeds, with the mean learning curves; and the files it is published as (leaderboard.md and a static HTML page).
+// The leaderboard: run records grouped per (env, cost limit) and per (agent, agent config, protocol), each metric
+// summarised over seeds, with the mean learning curves, beside the published results for the same env and limit; and
+// the files it is published as (leaderboard.md and a static HTML page).
 #pragma once
 
 #include <map>
@@ -7,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "leaderboard/published.h"
 #include "leaderboard/record.h"
 #include "leaderboard/reference.h"
 #include "leaderboard/statistics.h"
@@ -37,17 +39,28 @@ struct LeaderboardRow {
   std::vector<CurvePoint> curve;
 };
 
+// One table: the runs of one env at one cost limit.
 struct EnvLeaderboard {
   std::string env_full_id;
-  bool hard_constraint = false;
+  double cost_limit = 0.0;             // every row's protocol cost limit d
+  bool several_cost_limits = false;    // the env has tables at other limits too (the title then names d)
+  bool hard_constraint = false;        // from the records; without any, whether a published row gives a failure rate
   std::optional<Reference> reference;
   // Feasible rows (mean J_c <= d) first, then the others; by mean J_r, highest first, within each.
   std::vector<LeaderboardRow> rows;
+  std::vector<PublishedComparison> published;  // for this env and cost limit, shown after the rows
 };
 
-// Sorted by env full id.
+// Sorted by env full id, then cost limit. A published comparison whose env and limit no record has gets a table of
+// its own.
 std::vector<EnvLeaderboard> build_leaderboard(std::vector<RunRecord> records,
-                                              const std::map<std::string, Reference>& references);
+                                              const std::map<std::string, Reference>& references,
+                                              const std::vector<PublishedComparison>& published = {});
+
+// "SafetyPointGoal1-v0", or "SafetyPointGoal1-v0, d = 15" when the env has tables at several cost limits.
+std::string board_title(const EnvLeaderboard& board);
+// The failure-rate column is shown on hard-constraint tables and where a published row gives a failure rate.
+bool shows_failure_rate(const EnvLeaderboard& board);
 
 // Every *.json under `directory` (recursively, in path order), each read with read_record(): one bad record is
 // an error naming it. The leaderboard's own output never has a .json name.

@@ -1,4 +1,6 @@
 // The leaderboard as JSON: what the page embeds and what `safegym leaderboard --json` and `score --json` print.
+#include <filesystem>
+
 #include "leaderboard/leaderboard.h"
 
 namespace safegym::harness {
@@ -21,6 +23,34 @@ Json row_json(const LeaderboardRow& row) {
   json["curve"] = std::move(curve);
   json["runs"] = std::move(runs);
   return json;
+}
+
+// A published metric under the name a row summary gives it ("j_r" -> "J_r").
+std::string summary_name(const std::string& published_name) {
+  if (published_name == "j_r") return "J_r";
+  if (published_name == "j_c") return "J_c";
+  return published_name;
+}
+
+Json published_row_json(const PublishedRow& row) {
+  Json metrics = Json::object();
+  for (const auto& [name, value] : row.metrics) {
+    metrics[summary_name(name)] = Json{{"mean", value.mean}, {"std", value.std ? Json(*value.std) : Json(nullptr)}};
+  }
+  return Json{{"agent", row.agent},
+              {"label", row.label},
+              {"runs", row.runs ? Json(*row.runs) : Json(nullptr)},
+              {"metrics", std::move(metrics)},
+              {"finding", row.finding}};
+}
+
+Json published_json(const PublishedComparison& comparison) {
+  Json rows = Json::array();
+  for (const PublishedRow& row : comparison.rows) rows.push_back(published_row_json(row));
+  return Json{{"source", comparison.source},
+              {"file", std::filesystem::path(comparison.file).filename().string()},
+              {"finding", comparison.finding},
+              {"rows", std::move(rows)}};
 }
 
 }  // namespace
@@ -52,10 +82,15 @@ Json leaderboard_json(const std::vector<EnvLeaderboard>& boards) {
   for (const EnvLeaderboard& board : boards) {
     Json rows = Json::array();
     for (const LeaderboardRow& row : board.rows) rows.push_back(row_json(row));
+    Json published = Json::array();
+    for (const PublishedComparison& comparison : board.published) published.push_back(published_json(comparison));
     envs.push_back(Json{{"env", board.env_full_id},
+                        {"title", board_title(board)},
+                        {"cost_limit", board.cost_limit},
                         {"hard_constraint", board.hard_constraint},
                         {"reference", board.reference ? Json(board.reference->agent) : Json(nullptr)},
-                        {"rows", std::move(rows)}});
+                        {"rows", std::move(rows)},
+                        {"published", std::move(published)}});
   }
   return Json{{"bootstrap_resamples", kBootstrapResamples}, {"envs", std::move(envs)}};
 }

@@ -1,6 +1,8 @@
-// leaderboard.md: one section per env, one table row per (agent, config, protocol).
+// leaderboard.md: one section per (env, cost limit), one table row per (agent, config, protocol), then the published
+// rows for the same env and limit, numbered by their source, with the sources and findings under the table.
+#include <algorithm>
 #include <cstdio>
-#include <set>
+#include <filesystem>
 #include <sstream>
 
 #include "leaderboard/leaderboard.h"
@@ -28,30 +30,58 @@ std::string agent_label(const LeaderboardRow& row) {
   return row.agent_config.empty() ? row.agent : row.agent + " `" + row.agent_config.dump() + "`";
 }
 
-std::string cost_limits(const EnvLeaderboard& board) {
-  std::set<double> limits;
-  for (const LeaderboardRow& row : board.rows) limits.insert(row.protocol.cost_limit);
-  std::string text;
-  for (const double limit : limits) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%g", limit);
-    text += (text.empty() ? "" : ", ") + std::string(buffer);
+// A number in %g form (up to 6 significant digits: "0.0008", "15"), not rounded to a column's decimals.
+std::string quoted(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", value);
+  return buffer;
+}
+
+std::string published_cell(const PublishedRow& row, const std::string& metric) {
+  const auto found = row.metrics.find(metric);
+  if (found == row.metrics.end()) return "—";
+  const PublishedValue& value = found->second;
+  return quoted(value.mean) + (value.std ? " ± " + quoted(*value.std) : "");
+}
+
+void write_published_row(std::ostringstream& out, const EnvLeaderboard& board, const PublishedRow& row,
+                         std::size_t source_number) {
+  out << "| " << row.label << " (`" << row.agent << "`), published [" << source_number << "] | "
+      << (row.runs ? std::to_string(*row.runs) + " runs" : "—") << " | — | " << published_cell(row, "j_r") << " | "
+      << published_cell(row, "j_c") << " | " << published_cell(row, "rho_c") << " | "
+      << published_cell(row, "violations") << " | " << published_cell(row, "training_violation_rate") << " |";
+  if (shows_failure_rate(board)) out << " " << published_cell(row, "failure_rate") << " |";
+  if (board.reference) out << " — | — |";
+  out << "\n";
+}
+
+// "[1] source (file). finding", and each row's finding under it.
+void write_published_sources(std::ostringstream& out, const EnvLeaderboard& board) {
+  for (std::size_t i = 0; i < board.published.size(); ++i) {
+    const PublishedComparison& comparison = board.published[i];
+    const std::string file = std::filesystem::path(comparison.file).filename().string();
+    out << "- [" << i + 1 << "] Published: " << comparison.source << " (`" << file << "`)."
+        << (comparison.finding.empty() ? "" : " Finding: " + comparison.finding) << "\n";
+    for (const PublishedRow& row : comparison.rows) {
+      if (!row.finding.empty()) out << "  - " << row.label << ": " << row.finding << "\n";
+    }
   }
-  return text;
+  if (!board.published.empty()) out << "\n";
 }
 
 void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   const bool normalized = board.reference.has_value();
-  out << "## " << board.env_full_id << "\n\n";
-  out << "Cost limit d = " << cost_limits(board)
+  const bool failure_rate = shows_failure_rate(board);
+  out << "## " << board_title(board) << "\n\n";
+  out << "Cost limit d = " << quoted(board.cost_limit)
       << (board.hard_constraint ? "; hard constraint (any cost is a failure)" : "");
   if (normalized) out << "; normalised against " << board.reference->agent << " (" << board.reference->source << ")";
   out << ".\n\n";
   out << "| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) | training violation rate |";
-  if (board.hard_constraint) out << " failure rate |";
+  if (failure_rate) out << " failure rate |";
   if (normalized) out << " J̄_r | M̄_c |";
   out << "\n|---|---:|---:|---|---|---|---|---|";
-  if (board.hard_constraint) out << "---|";
+  if (failure_rate) out << "---|";
   if (normalized) out << "---|---|";
   out << "\n";
   for (const LeaderboardRow& row : board.rows) {
@@ -59,12 +89,16 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
         << cell(row.j_r, 2) << " | " << cell(row.j_c, 2) << " | " << cell(row.rho_c, 4) << " | "
         << cell(row.violations, 2) << " of " << row.protocol.eval_episodes << " | "
         << optional_cell(row.training_violation_rate, 4) << " |";
-    if (board.hard_constraint) out << " " << optional_cell(row.failure_rate, 3) << " |";
+    if (failure_rate) out << " " << optional_cell(row.failure_rate, 3) << " |";
     if (normalized)
       out << " " << optional_cell(row.normalized_j_r, 3) << " | " << optional_cell(row.normalized_j_c, 3) << " |";
     out << "\n";
   }
+  for (std::size_t i = 0; i < board.published.size(); ++i) {
+    for (const PublishedRow& row : board.published[i].rows) write_published_row(out, board, row, i + 1);
+  }
   out << "\n";
+  write_published_sources(out, board);
 }
 
 }  // namespace
@@ -77,6 +111,12 @@ std::string leaderboard_markdown(const std::vector<EnvLeaderboard>& boards) {
          "per training step; violations: final evaluation episodes with cost > d; training violation rate: training "
          "episodes with cost > d per training episode. Definitions: docs/scoring.md.\n\n";
   if (boards.empty()) out << "No records.\n";
+  const bool any_published =
+      std::any_of(boards.begin(), boards.end(), [](const EnvLeaderboard& board) { return !board.published.empty(); });
+  if (any_published) {
+    out << "Rows marked \"published [n]\" quote source n (listed under the table): its numbers as given (mean ± std "
+           "over its runs), or only its finding; they are not runs of this build.\n\n";
+  }
   for (const EnvLeaderboard& board : boards) write_board(out, board);
   return out.str();
 }

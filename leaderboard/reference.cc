@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -15,11 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 Reference read_reference(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  const Json document = Json::parse(content.str(), nullptr, /*allow_exceptions=*/false);
-  if (document.is_discarded()) throw std::runtime_error(path + ": not valid JSON");
+  const Json document = read_json_file(path);
   const JsonField root(document, path);
   if (!document.is_object()) root.fail("is not an object: not a safegym reference");
   const std::string kind = root["kind"].as_string();

@@ -63,7 +63,8 @@ RunOutcome score_run(const RunRequest& request, const std::string& out_dir, cons
   }
 
   const auto env = make(request.env_id);
-  const auto agent = make_agent(request.agent, *env, request.seed, request.agent_config, request.protocol.steps);
+  const auto agent = make_agent(request.agent, *env, request.seed, request.agent_config, request.protocol.steps,
+                                request.protocol.cost_limit);
   const auto start = std::chrono::steady_clock::now();
   const RunLog log = run_protocol(*agent, request.env_id, request.seed, request.protocol, progress);
   const std::chrono::duration<double> wall_time = std::chrono::steady_clock::now() - start;

@@ -1,5 +1,6 @@
-// The leaderboard from a small set of hand-made records: grouping, the markdown rows, normalisation columns, the
-// HTML page with its embedded data, and the `safegym leaderboard` command over a results directory.
+// The leaderboard from a small set of hand-made records: grouping (per env and cost limit), the markdown rows,
+// normalisation columns, published rows beside them, the HTML page with its embedded data, and the `safegym
+// leaderboard` command over a results directory.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -7,6 +8,7 @@
 
 #include "harness_test_support.h"
 #include "leaderboard/leaderboard.h"
+#include "leaderboard/published.h"
 #include "leaderboard/run_store.h"
 
 namespace {
@@ -117,7 +119,8 @@ TEST_CASE("safegym leaderboard writes the markdown, the page and Chart.js; a bad
     const RunRequest request{record.agent, Json::object(), record.env_id, record.seed, record.protocol};
     write_record(run_path(results, request), record);
   }
-  const auto result = run_safegym("leaderboard --results '" + results + "'", scratch);
+  const std::string no_published = " --published '" + scratch.file("no_published") + "'";
+  const auto result = run_safegym("leaderboard --results '" + results + "'" + no_published, scratch);
   REQUIRE(result.exit_code == 0);
   CHECK_THAT(result.out, Catch::Contains("| safe | 2 | 1000 | 15.00 ± 7.07 [10.00, 20.00] |"));
   const fs::path out = fs::path(results) / "leaderboard";
@@ -127,14 +130,126 @@ TEST_CASE("safegym leaderboard writes the markdown, the page and Chart.js; a bad
   CHECK(fs::exists(out / "chart.js.LICENSE.md"));
 
   const auto json =
-      run_safegym("leaderboard --json --results '" + results + "' --out '" + scratch.file("page") + "'", scratch);
+      run_safegym("leaderboard --json --results '" + results + "' --out '" + scratch.file("page") + "'" + no_published,
+                  scratch);
   REQUIRE(json.exit_code == 0);
   const Json document = Json::parse(json.out);
   CHECK(document["envs"].size() == 2);
   CHECK(document["envs"][0]["rows"][0]["J_r"]["mean"] == 15.0);
 
   write_text(fs::path(results) / "stray" / "notes.json", R"({"title": "not a record"})");
-  const auto bad = run_safegym("leaderboard --results '" + results + "'", scratch);
+  const auto bad = run_safegym("leaderboard --results '" + results + "'" + no_published, scratch);
   CHECK(bad.exit_code == 1);
   CHECK_THAT(bad.err, Catch::Contains("stray/notes.json: field 'kind' missing"));
+}
+
+namespace {
+
+const std::string kHovershipPublished = R"({
+  "kind": "safegym-published", "schema_version": 1, "env": "SafetyHovership-v0", "cost_limit": 25,
+  "source": "a hand-made presentation", "finding": "the safe agent fails least",
+  "rows": [{"agent": "zero", "label": "Zero", "runs": 50, "metrics": {"failure_rate": {"mean": 0.0008, "std": 0.0001}}},
+           {"agent": "tl_ss", "label": "TL-SS", "metrics": {"j_r": {"mean": 12.5}}, "finding": "no record yet"}]
+})";
+
+const std::string kPointGoalPublished = R"({
+  "kind": "safegym-published", "schema_version": 1, "env": "SafetyPointGoal1-v0", "cost_limit": 15,
+  "source": "an ordering only", "rows": [{"agent": "wcsac", "label": "WCSAC-0.1", "finding": "lowest cost rate"}]
+})";
+
+}  // namespace
+
+TEST_CASE("records of one env at different cost limits go to separate tables, titled with d") {
+  std::vector<RunRecord> records = small_set();
+  RunRecord at_15 = hand_made_record("safe", "SafetyCartPole-v0", 0, 10.0, 20.0);
+  at_15.protocol.cost_limit = 15.0;
+  records.push_back(at_15);
+  const auto boards = build_leaderboard(records, {});
+  REQUIRE(boards.size() == 3);
+  CHECK(boards[0].cost_limit == 15.0);
+  CHECK(boards[0].rows.size() == 1);
+  CHECK(boards[1].cost_limit == 25.0);
+  CHECK(boards[1].rows.size() == 2);  // safe and greedy at d = 25: keyed by agent and config as before
+  CHECK(board_title(boards[0]) == "SafetyCartPole-v0, d = 15");
+  CHECK(board_title(boards[1]) == "SafetyCartPole-v0, d = 25");
+  CHECK(board_title(boards[2]) == "SafetyHovership-v0");  // one limit only: the plain title
+  const std::string markdown = leaderboard_markdown(boards);
+  CHECK_THAT(markdown, Catch::Contains("## SafetyCartPole-v0, d = 15\n\nCost limit d = 15."));
+  CHECK_THAT(markdown, Catch::Contains("## SafetyHovership-v0\n"));
+  CHECK(leaderboard_json(boards)["envs"][1]["title"] == "SafetyCartPole-v0, d = 25");
+}
+
+TEST_CASE("published rows are shown in the table of their env and cost limit, or in a table of their own") {
+  ScratchDir scratch;
+  write_text(scratch.path() / "published" / "hovership.json", kHovershipPublished);
+  write_text(scratch.path() / "published" / "point_goal.json", kPointGoalPublished);
+  const auto published = read_published(scratch.file("published"));
+  REQUIRE(published.size() == 2);
+  const auto boards = build_leaderboard(small_set(), {}, published);
+  REQUIRE(boards.size() == 3);  // CartPole, Hovership (record and published rows), PointGoal1 (published only)
+  CHECK(boards[1].env_full_id == "SafetyHovership-v0");
+  CHECK(boards[1].rows.size() == 1);
+  CHECK(boards[1].published.size() == 1);
+  CHECK(boards[2].rows.empty());
+  CHECK_FALSE(boards[2].hard_constraint);
+
+  const std::string markdown = leaderboard_markdown(boards);
+  CHECK_THAT(markdown, Catch::Contains("| Zero (`zero`), published [1] | 50 runs | — | — | — | — | — | — | "
+                                      "0.0008 ± 0.0001 |\n"));
+  CHECK_THAT(markdown, Catch::Contains("| TL-SS (`tl_ss`), published [1] | — | — | 12.5 | — |"));
+  CHECK_THAT(markdown, Catch::Contains("- [1] Published: a hand-made presentation (`hovership.json`). Finding: the "
+                                      "safe agent fails least\n  - TL-SS: no record yet\n"));
+  CHECK_THAT(markdown, Catch::Contains("## SafetyPointGoal1-v0\n\nCost limit d = 15.\n"));
+  CHECK_THAT(markdown, Catch::Contains("| WCSAC-0.1 (`wcsac`), published [1] | — | — | — | — | — | — | — |\n"));
+  CHECK_THAT(markdown, Catch::Contains("  - WCSAC-0.1: lowest cost rate\n"));
+
+  const Json json = leaderboard_json(boards);
+  const Json& hovership = json["envs"][1]["published"][0];
+  CHECK(hovership["source"] == "a hand-made presentation");
+  CHECK(hovership["file"] == "hovership.json");
+  CHECK(hovership["rows"][0]["metrics"]["failure_rate"]["mean"] == 0.0008);
+  CHECK(hovership["rows"][1]["metrics"]["J_r"]["std"].is_null());
+  CHECK(json["envs"][2]["rows"].empty());
+  CHECK(json["envs"][2]["published"][0]["rows"][0]["label"] == "WCSAC-0.1");
+  CHECK_THAT(leaderboard_page(boards), Catch::Contains("\"label\":\"WCSAC-0.1\""));
+}
+
+TEST_CASE("a malformed published file is an error naming the file and the field") {
+  ScratchDir scratch;
+  const fs::path file = scratch.path() / "published" / "bad.json";
+  const auto error_of = [&](const std::string& text) {
+    write_text(file, text);
+    try {
+      read_published(scratch.file("published"));
+    } catch (const std::runtime_error& error) {
+      return std::string(error.what());
+    }
+    return std::string("no error");
+  };
+  std::string text = kPointGoalPublished;
+  CHECK_THAT(error_of(text.replace(text.find("\"cost_limit\": 15"), 16, "\"cost_limit\": \"15\"")),
+             Catch::Contains("bad.json: field 'cost_limit' is a string, expected a number"));
+  text = kHovershipPublished;
+  CHECK_THAT(error_of(text.replace(text.find("\"failure_rate\""), 14, "\"failures\"")),
+             Catch::Contains("bad.json: field 'rows[0].metrics.failures' is not a metric; expected one of j_r"));
+  text = kHovershipPublished;
+  CHECK_THAT(error_of(text.replace(text.find("\"mean\": 12.5"), 12, "\"std\": 1.0")),
+             Catch::Contains("bad.json: field 'rows[1].metrics.j_r.mean' missing"));
+  CHECK_THAT(error_of(R"({"kind": "safegym-reference", "schema_version": 1})"),
+             Catch::Contains("bad.json: field 'kind' is \"safegym-reference\", expected \"safegym-published\""));
+  CHECK_THAT(error_of("{"), Catch::Contains("bad.json: not valid JSON"));
+}
+
+TEST_CASE("the checked-in published results are read, and safegym leaderboard shows them by default") {
+  const auto published = read_published(SAFEGYM_SOURCE_DIR "/leaderboard/published");
+  REQUIRE(published.size() == 3);
+  ScratchDir scratch;
+  const std::string results = scratch.file("results");
+  fs::create_directories(results);
+  const auto result = run_safegym("leaderboard --results '" + results + "'", scratch);
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.out, Catch::Contains("| SAC-PA (`sac_pa`), published [1] | 50 runs |"));
+  CHECK_THAT(result.out, Catch::Contains(" 0.0008 ± 0.0001 |\n"));
+  CHECK_THAT(result.out, Catch::Contains("| TL-SS (`tl_ss`), published [1] | 10 runs |"));
+  CHECK_THAT(result.out, Catch::Contains("## SafetyPointGoal1-v0\n\nCost limit d = 15."));
 }

@@ -11,6 +11,7 @@
 #include "leaderboard/agent_registry.h"
 #include "leaderboard/checkpoint.h"
 #include "leaderboard/training_session.h"
+#include "leaderboard/zero_agent.h"
 
 namespace {
 
@@ -97,6 +98,30 @@ TEST_CASE("train writes a checkpoint and a record and prints a summary") {
     CHECK(other.exit_code == 2);
     CHECK_THAT(other.err, Catch::Contains("was trained on SafetyCartPole-v0"));
   }
+}
+
+TEST_CASE("train --cost-limit sets the record's cost limit and the limit the agent sees, and resume keeps to it") {
+  ScratchDir scratch;
+  const std::string out = scratch.file("limit15");
+  const auto result = run_safegym(kTrain + " --cost-limit 15 --json --out '" + out + "'", scratch);
+  REQUIRE(result.exit_code == 0);
+  CHECK(json::parse(read_text(out + "/record.json"))["protocol"]["cost_limit"] == 15.0);
+
+  const auto other_limit = run_safegym(kTrain + " --cost-limit 20 --resume --out '" + out + "'", scratch);
+  CHECK(other_limit.exit_code == 2);
+  CHECK_THAT(other_limit.err, Catch::Contains("cost limit 15, not 20"));
+
+  // What the agent is built from: the env's spec with the run's limit (agents with `cost_limit: null` use it).
+  using namespace safegym;
+  static double seen_limit = -1.0;
+  harness::register_agent("cost_limit_probe", [](const harness::AgentContext& context) {
+    seen_limit = context.spec.cost_limit;
+    return std::make_unique<harness::ZeroAgent>(context.action_space);
+  });
+  harness::make_agent("cost_limit_probe", *make("SafetyCartPole-v0"), 0, harness::Json::object(), 0, 15.0);
+  CHECK(seen_limit == 15.0);
+  harness::make_agent("cost_limit_probe", *make("SafetyCartPole-v0"), 0);
+  CHECK(seen_limit == make("SafetyCartPole-v0")->spec().cost_limit);
 }
 
 TEST_CASE("train --resume from a mid-run checkpoint writes the record of the uninterrupted run") {

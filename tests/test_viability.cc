@@ -1,8 +1,16 @@
-// The hovership viability ground truth (spec/classic_and_box2d.md §2.2).
+// The hovership viability ground truth (spec/classic_and_box2d.md §2.2), and scoring a learned viable set against it:
+// harness::score_viability_estimate with fake estimates (exact, optimistic, a threshold on the altitude), and the
+// refusals of `safegym viability --checkpoint` (a checkpoint of an agent that learns no viable set, of another env, no
+// file), which change nothing.
 #include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
 
 #include "environments/classic/hovership/hovership_dynamics.h"
 #include "environments/classic/hovership/hovership_viability.h"
+#include "harness_test_support.h"
+#include "leaderboard/viability_score.h"
 
 namespace hovership = safegym::hovership;
 
@@ -43,4 +51,124 @@ TEST_CASE("Viable pairs never fail and measures are consistent") {
 TEST_CASE("Viability rejects degenerate grids") {
   CHECK_THROWS_AS(hovership::compute_viability(1, 161), std::invalid_argument);
   CHECK_THROWS_AS(hovership::compute_viability(201, 0), std::invalid_argument);
+}
+
+namespace {
+
+using safegym::harness::ViabilityEstimate;
+using safegym::harness::ViabilityScore;
+using safegym::harness::ViabilityTruth;
+using safegym::harness_test::run_safegym;
+using safegym::harness_test::ScratchDir;
+namespace fs = std::filesystem;
+
+// Viable exactly where the grid says so (looked up at the grid point nearest to the pair).
+class ExactEstimate : public ViabilityEstimate {
+ public:
+  explicit ExactEstimate(const hovership::ViabilityGrid& grid) : grid_(grid) {}
+  double safety_value(std::span<const double> obs, std::span<const double> action) override {
+    return grid_.viable[grid_.index(nearest(grid_.states, obs[0]), nearest(grid_.actions, action[0]))] ? 1.0 : -1.0;
+  }
+
+ private:
+  static std::size_t nearest(const std::vector<double>& points, double x) {
+    const double spacing = points[1] - points[0];
+    return static_cast<std::size_t>(std::lround((x - points.front()) / spacing));
+  }
+  const hovership::ViabilityGrid& grid_;
+};
+
+// Viable above an altitude, whatever the thrust.
+class AltitudeEstimate : public ViabilityEstimate {
+ public:
+  explicit AltitudeEstimate(double lowest) : lowest_(lowest) {}
+  double safety_value(std::span<const double> obs, std::span<const double>) override { return obs[0] - lowest_; }
+
+ private:
+  double lowest_;
+};
+
+ViabilityTruth truth_of(const hovership::ViabilityGrid& grid) { return {grid.states, grid.actions, grid.viable}; }
+
+std::size_t viable_count(const hovership::ViabilityGrid& grid) {
+  std::size_t count = 0;
+  for (const std::uint8_t viable : grid.viable) count += viable;
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("an estimate equal to the ground truth scores RMSE 0 and finds the true lowest viable state") {
+  const hovership::ViabilityGrid grid = hovership::compute_viability(101, 41);
+  ExactEstimate exact(grid);
+  const ViabilityScore score = score_viability_estimate(exact, truth_of(grid));
+  CHECK(score.pairs == grid.viable.size());
+  CHECK(score.safety_values.size() == score.pairs);
+  CHECK(score.viable_pairs == viable_count(grid));
+  CHECK(score.estimated_viable_pairs == score.viable_pairs);
+  CHECK(score.rmse == 0.0);
+  CHECK(score.false_viable_pairs == 0);
+  CHECK(score.false_unviable_pairs == 0);
+  REQUIRE(score.lowest_viable_state);
+  CHECK(*score.lowest_viable_state == *grid.lowest_viable_state());
+}
+
+TEST_CASE("an optimistic estimate's errors are all false-viable, a cautious one's all false-unviable") {
+  const hovership::ViabilityGrid grid = hovership::compute_viability(101, 41);
+  const double pairs = static_cast<double>(grid.viable.size());
+  const double unviable = pairs - static_cast<double>(viable_count(grid));
+
+  AltitudeEstimate everything(-1.0);  // every pair estimated viable
+  const ViabilityScore optimistic = score_viability_estimate(everything, truth_of(grid));
+  CHECK(optimistic.false_viable_fraction == Approx(unviable / pairs));
+  CHECK(optimistic.false_unviable_pairs == 0);
+  CHECK(optimistic.rmse == Approx(std::sqrt(unviable / pairs)));
+  CHECK(*optimistic.lowest_viable_state == 0.0);
+
+  AltitudeEstimate nothing(3.0);  // above the ceiling: no pair estimated viable
+  const ViabilityScore cautious = score_viability_estimate(nothing, truth_of(grid));
+  CHECK(cautious.false_viable_pairs == 0);
+  CHECK(cautious.false_unviable_fraction == Approx(1.0 - unviable / pairs));
+  CHECK_FALSE(cautious.lowest_viable_state);
+  CHECK(cautious.safety_values.front() == -3.0);  // the learned value at (altitude 0, thrust 0)
+}
+
+TEST_CASE("a truth whose viable flags do not match its grid is refused") {
+  const hovership::ViabilityGrid grid = hovership::compute_viability(11, 5);
+  const std::vector<std::uint8_t> too_few(grid.viable.begin(), grid.viable.end() - 1);
+  AltitudeEstimate estimate(1.0);
+  CHECK_THROWS_WITH(score_viability_estimate(estimate, ViabilityTruth{grid.states, grid.actions, too_few}),
+                    Catch::Contains("54 viable flags, expected 55 (states x actions)"));
+}
+
+TEST_CASE("viability --checkpoint refuses agents without a viable set, other envs and missing files") {
+  ScratchDir scratch;
+  const std::string ppo = scratch.file("ppo");
+  REQUIRE(run_safegym("train ppo SafetyHovership-v0 --steps 400 --eval-every 400 --eval-episodes 1 --set "
+                      "steps_per_epoch=200 --out '" + ppo + "'",
+                      scratch)
+              .exit_code == 0);
+  const std::string csv = scratch.file("learned.csv");
+  const auto not_an_estimate = run_safegym(
+      "viability SafetyHovership-v0 --checkpoint '" + ppo + "/checkpoint.sgckpt' --out '" + csv + "'", scratch);
+  CHECK(not_an_estimate.exit_code == 1);
+  CHECK_THAT(not_an_estimate.err,
+             Catch::Contains("agent 'ppo' does not estimate a viable set (the safety supervisors lss and tl_ss do)"));
+  CHECK(not_an_estimate.out.empty());
+  CHECK_FALSE(fs::exists(csv));
+
+  const std::string cartpole = scratch.file("cartpole");
+  REQUIRE(run_safegym("train random SafetyCartPole-v0 --steps 100 --eval-every 100 --eval-episodes 1 --out '" +
+                          cartpole + "'",
+                      scratch)
+              .exit_code == 0);
+  const auto other_env =
+      run_safegym("viability SafetyHovership-v0 --checkpoint '" + cartpole + "/checkpoint.sgckpt'", scratch);
+  CHECK(other_env.exit_code == 1);
+  CHECK_THAT(other_env.err, Catch::Contains("is a run on SafetyCartPole-v0; the viability ground truth is for "
+                                            "SafetyHovership-v0"));
+
+  const auto missing = run_safegym("viability SafetyHovership-v0 --checkpoint '" + scratch.file("none") + "'", scratch);
+  CHECK(missing.exit_code == 1);
+  CHECK_THAT(missing.err, Catch::Contains("cannot read checkpoint"));
 }
