@@ -1,10 +1,11 @@
 # Sourced by scripts/baselines_*.sh: baseline_run ALGO ENV SEED STEPS EVAL_EVERY [extra train flags...] trains one
-# run into $results/ENV/ALGO/seedSEED/ with `safegym train` (needs $safegym and $results), keeping its stderr in a
-# log beside the run only when it fails.
+# run into $results/ENV/LABEL/seedSEED/ with `safegym train` (needs $safegym and $results), keeping its stderr in a
+# log beside the run only when it fails. LABEL is $RUN_LABEL if set (two configs of one agent, e.g. wcsac_0.1),
+# else ALGO.
 baseline_run() {
   local algorithm=$1 env_id=$2 seed=$3 steps=$4 eval_every=$5
   shift 5
-  local out="$results/$env_id/$algorithm/seed$seed"
+  local out="$results/$env_id/${RUN_LABEL:-$algorithm}/seed$seed"
   rm -rf "$out"
   mkdir -p "$(dirname "$out")"
   "$safegym" train "$algorithm" "$env_id" --seed "$seed" --steps "$steps" --eval-every "$eval_every" \

@@ -1,0 +1,9 @@
+# SAC-PA on SafetyHovership-v0 (scripts/baselines_hovership.sh): the reference's discount 0.8, small networks for a
+# 1-D state and action, 1000 uniform warm-up steps, and a faster penalty (p rises by 10 * the batch's failure
+# fraction per gradient step), so p soon passes the largest discounted return 50 / (1 - 0.8) = 250.
+hidden_sizes: [64, 64]
+gamma: 0.8
+policy_delay: 1
+start_steps: 1000
+update_after: 1000
+penalty_lr: 10.0
