@@ -275,7 +275,10 @@ TEST_CASE("Q_V thresholding: TL-SS takes only actions its supervisor deems viabl
     harness::write_checkpoint(sac_path, harness::checkpoint_of(session, *sac, 0.0), *sac);
   }
   config["supervisor_checkpoint"] = sac_path;
-  CHECK_THROWS_WITH(make_quick_agent("tl_ss", *env, config), Catch::Contains("'sac' agent, expected 'lss'"));
+  // The supervisor is read when the agent first acts (a TL-SS loaded from its own checkpoint never needs it).
+  const auto wrong = make_quick_agent("tl_ss", *env, config);
+  CHECK_THROWS_WITH(wrong->act(std::vector<double>{1.8}, harness::ActMode::Training),
+                    Catch::Contains("'sac' agent, expected 'lss'"));
 }
 
 TEST_CASE("A SAC-based run resumed from a checkpoint mid-episode equals the uninterrupted run") {

@@ -9,25 +9,28 @@ namespace {
 
 std::string base_id(const std::string& full_id) { return full_id.substr(0, full_id.find('(')); }
 
-// The trained LSS that `config` names, checked to belong to the same env.
-harness::LoadedCheckpoint load_supervisor(const harness::Json& config, const harness::AgentContext& context) {
+// The supervisor checkpoint's path for this run ("{seed}" replaced), which must be given.
+std::string supervisor_path(const harness::Json& config, std::uint64_t seed) {
   std::string path = config.at("supervisor_checkpoint").get<std::string>();
-  if (const auto at = path.find("{seed}"); at != std::string::npos) {
-    path.replace(at, 6, std::to_string(context.seed));
-  }
+  if (const auto at = path.find("{seed}"); at != std::string::npos) path.replace(at, 6, std::to_string(seed));
   if (path.empty()) {
     throw std::invalid_argument(
         "tl_ss needs supervisor_checkpoint: the checkpoint of a trained lss agent on the same env, e.g. --set "
         "supervisor_checkpoint=runs/lss/SafetyHovership-v0/seed0/checkpoint.sgckpt");
   }
+  return path;
+}
+
+// The trained LSS at `path`, checked to belong to the env `env_id`.
+harness::LoadedCheckpoint load_supervisor(const std::string& path, const std::string& env_id) {
   harness::LoadedCheckpoint loaded = harness::read_checkpoint(path);
   if (loaded.checkpoint.run.agent != "lss") {
     throw std::invalid_argument("tl_ss: supervisor_checkpoint " + path + " holds a '" + loaded.checkpoint.run.agent +
                                 "' agent, expected 'lss'");
   }
-  if (base_id(loaded.checkpoint.run.env_id) != context.spec.id) {
+  if (base_id(loaded.checkpoint.run.env_id) != env_id) {
     throw std::invalid_argument("tl_ss: supervisor_checkpoint " + path + " was trained on " +
-                                loaded.checkpoint.run.env_id + ", expected " + context.spec.id);
+                                loaded.checkpoint.run.env_id + ", expected " + env_id);
   }
   return loaded;
 }
@@ -37,16 +40,23 @@ harness::LoadedCheckpoint load_supervisor(const harness::Json& config, const har
 TlSsAgent::TlSsAgent(const harness::AgentContext& context, harness::Json config)
     : SacPaAgent("tl_ss", context, std::move(config)),
       supervisor_1_(critic_shape(), critic_optimizer(), rng()),
-      supervisor_2_(critic_shape(), critic_optimizer(), rng()) {
+      supervisor_2_(critic_shape(), critic_optimizer(), rng()),
+      supervisor_path_(supervisor_path(settings(), context.seed)),
+      env_id_(context.spec.id) {
   if (settings().at("candidate_actions").get<int>() < 1) {
     throw std::invalid_argument("tl_ss: candidate_actions must be >= 1");
   }
-  const harness::LoadedCheckpoint loaded = load_supervisor(settings(), context);
+}
+
+void TlSsAgent::start_from_supervisor() {
+  if (started_) return;
+  const harness::LoadedCheckpoint loaded = load_supervisor(supervisor_path_, env_id_);
   auto& supervisor = dynamic_cast<SacPaAgent&>(*loaded.agent);
   copy_learned_state(supervisor);
   penalty_autotune() = PenaltyAutotune(supervisor.penalty(), setting("penalty_lr"));
   supervisor_1_ = supervisor.reward_critic(0);
   supervisor_2_ = supervisor.reward_critic(1);
+  started_ = true;
 }
 
 Eigen::Index TlSsAgent::first_viable(const Vector<Real>& observation, const Matrix<Real>& candidates) {
@@ -75,10 +85,12 @@ Matrix<Real> TlSsAgent::uniform_candidates(Eigen::Index count) {
 }
 
 void TlSsAgent::warmup_action(const Vector<Real>& observation, Vector<Real>& action) {
+  start_from_supervisor();
   choose_supervised(observation, uniform_candidates(settings().at("candidate_actions").get<int>()), action);
 }
 
 void TlSsAgent::training_action(const Vector<Real>& observation, Vector<Real>& action) {
+  start_from_supervisor();
   // The policy's samples first, then as many uniform ones: a policy that has drifted out of Q_V still finds a
   // viable action when one exists, and only a state with none falls back.
   const int count = settings().at("candidate_actions").get<int>();
@@ -90,6 +102,7 @@ void TlSsAgent::training_action(const Vector<Real>& observation, Vector<Real>& a
 }
 
 void TlSsAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>& action) {
+  start_from_supervisor();
   const int count = settings().at("candidate_actions").get<int>();
   ActorSample candidates;
   actor().sample(observation.replicate(1, count), &rng(), candidates);
@@ -108,6 +121,7 @@ void TlSsAgent::adjust_stored_transition(StoredTransition& stored) {
 }
 
 double TlSsAgent::safety_value(std::span<const double> obs, std::span<const double> action) {
+  start_from_supervisor();
   Vector<Real> actor_action;
   to_actor_action(action, actor_action);
   return static_cast<double>(
@@ -119,6 +133,7 @@ void TlSsAgent::save_algorithm(harness::StateWriter& out) const {
   out.section("tl_ss");
   supervisor_1_.save(out);
   supervisor_2_.save(out);
+  out.write_bool(started_);
   out.write_bool(pending_fallback_);
   out.write_i64(fallback_steps_);
 }
@@ -128,6 +143,7 @@ void TlSsAgent::load_algorithm(harness::StateReader& in) {
   in.section("tl_ss");
   supervisor_1_.load(in);
   supervisor_2_.load(in);
+  started_ = in.read_bool();
   pending_fallback_ = in.read_bool();
   fallback_steps_ = in.read_i64();
 }

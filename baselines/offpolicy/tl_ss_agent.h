@@ -5,6 +5,8 @@
 // (during warm-up: uniform ones only, so exploration is broad but stays viable) are tried in turn; if none is in
 // Q_V, the first policy sample is taken and the step is stored as a failure (cost 1, terminal), teaching the
 // critics that the state-action pair leads towards failure. In evaluation the deterministic action is tried first.
+// The LSS checkpoint is read when the agent first acts, not when it is built: an agent loaded from its own
+// checkpoint (to resume or evaluate) carries everything and needs the LSS file no more.
 #pragma once
 
 #include "baselines/offpolicy/sac_pa_agent.h"
@@ -31,12 +33,17 @@ class TlSsAgent final : public SacPaAgent {
  private:
   // The first viable column of `candidates` (actor units), or -1.
   Eigen::Index first_viable(const Vector<Real>& observation, const Matrix<Real>& candidates);
+  // Copy the LSS's networks and penalty and freeze its critics as the supervisor, once.
+  void start_from_supervisor();
   Matrix<Real> uniform_candidates(Eigen::Index count);
   // The first viable candidate, or the first one with the step marked as a fallback.
   void choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates, Vector<Real>& action);
 
   QNetwork supervisor_1_;
   QNetwork supervisor_2_;
+  std::string supervisor_path_;
+  std::string env_id_;
+  bool started_ = false;
   bool pending_fallback_ = false;
   long long fallback_steps_ = 0;
 };
