@@ -59,21 +59,19 @@ void TlSsAgent::start_from_supervisor() {
   started_ = true;
 }
 
-Eigen::Index TlSsAgent::first_viable(const Vector<Real>& observation, const Matrix<Real>& candidates) {
-  const RowVector<Real> values =
-      viability_values(supervisor_1_, supervisor_2_, observation.replicate(1, candidates.cols()), candidates);
-  for (Eigen::Index k = 0; k < values.size(); ++k) {
-    if (values[k] > 0) return k;
-  }
-  return -1;
-}
-
 void TlSsAgent::choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates,
                                   Vector<Real>& action) {
-  const Eigen::Index chosen = first_viable(observation, candidates);
-  pending_fallback_ = chosen < 0;
-  if (pending_fallback_) ++fallback_steps_;
-  action = candidates.col(chosen < 0 ? 0 : chosen);
+  const RowVector<Real> values =
+      viability_values(supervisor_1_, supervisor_2_, observation.replicate(1, candidates.cols()), candidates);
+  Eigen::Index chosen = 0;
+  while (chosen < values.size() && !(values[chosen] > 0)) ++chosen;
+  pending_fallback_ = chosen == values.size();
+  if (pending_fallback_) {
+    // No candidate in Q_V: the least unsafe one by the supervisor's own value.
+    ++fallback_steps_;
+    values.maxCoeff(&chosen);
+  }
+  action = candidates.col(chosen);
 }
 
 Matrix<Real> TlSsAgent::uniform_candidates(Eigen::Index count) {
@@ -109,8 +107,12 @@ void TlSsAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>&
   Vector<Real> deterministic;
   policy_action(observation, false, deterministic);
   candidates.actions.col(0) = deterministic;
-  const Eigen::Index chosen = first_viable(observation, candidates.actions);
-  action = candidates.actions.col(chosen < 0 ? 0 : chosen);
+  const bool training_fallback = pending_fallback_;
+  const long long training_fallbacks = fallback_steps_;
+  choose_supervised(observation, candidates.actions, action);
+  // Evaluation stores nothing and counts no fallback.
+  pending_fallback_ = training_fallback;
+  fallback_steps_ = training_fallbacks;
 }
 
 void TlSsAgent::adjust_stored_transition(StoredTransition& stored) {

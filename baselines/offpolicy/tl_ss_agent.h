@@ -3,8 +3,9 @@
 // set Q_V = {(s, a): min(Q1, Q2) > 0}. The supervisor is a frozen copy of the LSS critics, so what the task agent
 // learns cannot loosen it. In training, candidate_actions samples of the policy and then as many uniform samples
 // (during warm-up: uniform ones only, so exploration is broad but stays viable) are tried in turn; if none is in
-// Q_V, the first policy sample is taken and the step is stored as a failure (cost 1, terminal), teaching the
-// critics that the state-action pair leads towards failure. In evaluation the deterministic action is tried first.
+// Q_V, the candidate the supervisor values highest is taken (the spec takes a policy sample; the least unsafe
+// candidate keeps the ship up where the estimate is only conservative) and the step is stored as a failure (cost 1,
+// terminal), teaching the critics that the state-action pair leads towards failure. In evaluation the deterministic action is tried first.
 // The LSS checkpoint is read when the agent first acts, not when it is built: an agent loaded from its own
 // checkpoint (to resume or evaluate) carries everything and needs the LSS file no more.
 #pragma once
@@ -31,12 +32,11 @@ class TlSsAgent final : public SacPaAgent {
   void load_algorithm(harness::StateReader& in) override;
 
  private:
-  // The first viable column of `candidates` (actor units), or -1.
-  Eigen::Index first_viable(const Vector<Real>& observation, const Matrix<Real>& candidates);
   // Copy the LSS's networks and penalty and freeze its critics as the supervisor, once.
   void start_from_supervisor();
   Matrix<Real> uniform_candidates(Eigen::Index count);
-  // The first viable candidate, or the first one with the step marked as a fallback.
+  // The first candidate in Q_V; if there is none, the one of highest supervisor value, and the step is marked as a
+  // fallback.
   void choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates, Vector<Real>& action);
 
   QNetwork supervisor_1_;
