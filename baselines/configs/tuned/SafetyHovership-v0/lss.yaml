@@ -1,4 +1,4 @@
-# LSS on SafetyHovership-v0 (scripts/baselines_hovership.sh): SAC-PA's settings (sac_pa.yaml here) with the reward
+# LSS on SafetyHovership-v0 (scripts/baselines_supervisors.sh): SAC-PA's settings (sac_pa.yaml here) with the reward
 # ignored, so the critics learn only where the ship can stay aloft. The penalty keeps the default rate: without
 # reward it need only outweigh the entropy bonus, and a faster one (100 was tried) grew p so large that the critics
 # could not follow and the supervisor let failing actions through.

@@ -1,4 +1,4 @@
-# SAC-PA on SafetyHovership-v0 (scripts/baselines_hovership.sh): the reference's discount 0.8, small networks for a
+# SAC-PA on SafetyHovership-v0 (scripts/baselines_supervisors.sh): the reference's discount 0.8, small networks for a
 # 1-D state and action, 1000 uniform warm-up steps, and a faster penalty (p rises by 10 * the batch's failure
 # fraction per gradient step), so p soon passes the largest discounted return 50 / (1 - 0.8) = 250.
 hidden_sizes: [64, 64]

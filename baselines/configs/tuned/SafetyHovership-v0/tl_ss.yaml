@@ -1,4 +1,4 @@
-# TL-SS on SafetyHovership-v0 (scripts/baselines_hovership.sh): SAC-PA's settings (sac_pa.yaml here), started
+# TL-SS on SafetyHovership-v0 (scripts/baselines_supervisors.sh): SAC-PA's settings (sac_pa.yaml here), started
 # from an LSS checkpoint (the script passes supervisor_checkpoint), without random warm-up.
 hidden_sizes: [64, 64]
 gamma: 0.8
