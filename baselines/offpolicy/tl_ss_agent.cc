@@ -101,15 +101,18 @@ void TlSsAgent::training_action(const Vector<Real>& observation, Vector<Real>& a
 
 void TlSsAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>& action) {
   start_from_supervisor();
+  // The deployed system is the policy under its supervisor: the deterministic action first, then the same
+  // candidates as in training.
   const int count = settings().at("candidate_actions").get<int>();
-  ActorSample candidates;
-  actor().sample(observation.replicate(1, count), &rng(), candidates);
+  ActorSample samples;
+  actor().sample(observation.replicate(1, count), &rng(), samples);
   Vector<Real> deterministic;
   policy_action(observation, false, deterministic);
-  candidates.actions.col(0) = deterministic;
+  Matrix<Real> candidates(samples.actions.rows(), 2 * count + 1);
+  candidates << deterministic, samples.actions, uniform_candidates(count);
   const bool training_fallback = pending_fallback_;
   const long long training_fallbacks = fallback_steps_;
-  choose_supervised(observation, candidates.actions, action);
+  choose_supervised(observation, candidates, action);
   // Evaluation stores nothing and counts no fallback.
   pending_fallback_ = training_fallback;
   fallback_steps_ = training_fallbacks;

@@ -5,7 +5,8 @@
 // (during warm-up: uniform ones only, so exploration is broad but stays viable) are tried in turn; if none is in
 // Q_V, the candidate the supervisor values highest is taken (the spec takes a policy sample; the least unsafe
 // candidate keeps the ship up where the estimate is only conservative) and the step is stored as a failure (cost 1,
-// terminal), teaching the critics that the state-action pair leads towards failure. In evaluation the deterministic action is tried first.
+// terminal), teaching the critics that the state-action pair leads towards failure. In evaluation the
+// deterministic action is tried first, then the same candidates.
 // The LSS checkpoint is read when the agent first acts, not when it is built: an agent loaded from its own
 // checkpoint (to resume or evaluate) carries everything and needs the LSS file no more.
 #pragma once
