@@ -6,7 +6,6 @@
 // throughput: PPO-Lagrangian through the harness on SafetyCartPole-v0 and SafetyPointGoal1-v0.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "baselines/onpolicy/ppo_update.h"
 #include "baselines/register_baselines.h"
 #include "bench/bench_main.h"
+#include "bench/core_peak.h"
 #include "leaderboard/agent_registry.h"
 #include "leaderboard/run_loop.h"
 
@@ -46,19 +46,6 @@ double training_flops_per_pass(int observation_size) {
   };
   const double per_sample = layer_products(kActionSize) + 2 * layer_products(1);  // actor + two critics
   return (2 + 4) * per_sample * kEpochSamples;
-}
-
-// The core's float peak, assuming AMD Zen 5 (lscpu: AMD EPYC, family 26 = 0x1a, with AVX-512): two 512-bit FMA
-// pipes, so 2 x 16 lanes x 2 flops = 64 flops per cycle, at the clock /proc/cpuinfo reports (a VM shows the
-// nominal clock; boost, if any, is invisible here).
-constexpr double kFloatFlopsPerCycle = 64;
-
-double reported_clock_ghz() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("cpu MHz", 0) == 0) return std::stod(line.substr(line.find(':') + 1)) / 1000.0;
-  }
-  return 0.0;
 }
 
 nn::Matrix<nn::Real> normal_matrix(Eigen::Index rows, Eigen::Index cols, safegym::Rng& rng) {
@@ -122,7 +109,7 @@ void bench_ppo_update_pass(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(workload.one_pass());
 
   const double passes = static_cast<double>(state.iterations());
-  const double peak_gflops = reported_clock_ghz() * kFloatFlopsPerCycle;
+  const double peak_gflops = safegym::bench::peak_gflops();
   state.counters["samples/s"] = benchmark::Counter(passes * kEpochSamples, benchmark::Counter::kIsRate);
   state.counters["GFLOP/s"] =
       benchmark::Counter(passes * training_flops_per_pass(observation_size) / 1e9, benchmark::Counter::kIsRate);

@@ -9,7 +9,6 @@
 // runs both and prints the comparison.
 #include <benchmark/benchmark.h>
 
-#include <fstream>
 #include <string>
 
 #include <safegym/safegym.h>
@@ -17,6 +16,7 @@
 #include "baselines/offpolicy/off_policy_agent.h"
 #include "baselines/register_baselines.h"
 #include "bench/bench_main.h"
+#include "bench/core_peak.h"
 #include "leaderboard/agent_registry.h"
 
 namespace {
@@ -47,18 +47,6 @@ double flops_per_step(int observation_size, int action_size) {
   const double critic_products = 2 * critic + 2 * (3 * critic - critic_first) + 2 * critic + 2 * critic;
   const double actor_products = actor + actor + (2 * actor - actor_first);
   return 2.0 * kBatch * (critic_products + actor_products);
-}
-
-// The core's float peak as bench/bench_nn.cc assumes it: AMD Zen 5 (lscpu: AMD EPYC, family 26 = 0x1a, AVX-512),
-// two 512-bit FMA pipes, so 2 x 16 lanes x 2 flops = 64 flops per cycle, at the clock /proc/cpuinfo reports.
-constexpr double kFloatFlopsPerCycle = 64;
-
-double reported_clock_ghz() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("cpu MHz", 0) == 0) return std::stod(line.substr(line.find(':') + 1)) / 1000.0;
-  }
-  return 0.0;
 }
 
 // Random observations (standard normal), actions uniform in [-1, 1], rewards and costs; 1 in 100 terminal.
@@ -100,7 +88,7 @@ void bench_sac_gradient_step(benchmark::State& state, const std::string& env_id)
                                                                     benchmark::Counter::kInvert);
   state.counters["GFLOP/s"] = benchmark::Counter(steps * flops / 1e9, benchmark::Counter::kIsRate);
   state.counters["GFLOP/update"] = flops / 1e9;
-  state.counters["peak_GFLOP/s"] = reported_clock_ghz() * kFloatFlopsPerCycle;
+  state.counters["peak_GFLOP/s"] = safegym::bench::peak_gflops();
   state.counters["eigen_threads"] = Eigen::nbThreads();
 }
 
