@@ -159,7 +159,6 @@ void run_train(const TrainOptions& options) {
   harness::Agent& agent = *start.agent;
   const long long resumed_from = start.state.log.training_steps;
   harness::TrainingSession session(agent, options.env, options.seed, protocol, std::move(start.state));
-  fs::create_directories(out_dir);
 
   const auto began = std::chrono::steady_clock::now();
   const auto wall_time = [&] {
@@ -173,6 +172,7 @@ void run_train(const TrainOptions& options) {
     do {
       const long long next = (session.log().training_steps / checkpoint_every + 1) * checkpoint_every;
       session.run_until(next, report);
+      fs::create_directories(out_dir);  // only now: a run that fails before its first checkpoint leaves nothing
       harness::write_checkpoint(checkpoint_path, harness::checkpoint_of(session, agent, wall_time()), agent);
     } while (!session.finished());
   }

@@ -161,6 +161,14 @@ TEST_CASE("train, evaluate and score report bad input as one-line errors") {
   const auto no_resume = run_safegym(kTrain + " --resume --out '" + scratch.file("c") + "'", scratch);
   CHECK(no_resume.exit_code == 1);
   CHECK_THAT(no_resume.err, Catch::Contains("no checkpoint at"));
+  // A run that fails in its first steps (here: TL-SS's supervisor file is read when it first acts) leaves no
+  // output directory behind.
+  const auto no_supervisor = run_safegym("train tl_ss SafetyHovership-v0 --steps 100 --set "
+                                         "supervisor_checkpoint=missing.sgckpt --out '" + scratch.file("d") + "'",
+                                         scratch);
+  CHECK(no_supervisor.exit_code == 1);
+  CHECK_THAT(no_supervisor.err, Catch::Contains("supervisor_checkpoint") && Catch::Contains("missing.sgckpt"));
+  CHECK_FALSE(fs::exists(scratch.file("d")));
 
   write_text(scratch.file("bad.sgckpt"), "not a checkpoint");
   const auto bad = run_safegym("evaluate --checkpoint '" + scratch.file("bad.sgckpt") + "'", scratch);

@@ -23,7 +23,13 @@ std::string supervisor_path(const harness::Json& config, std::uint64_t seed) {
 
 // The trained LSS at `path`, checked to belong to the env `env_id`.
 harness::LoadedCheckpoint load_supervisor(const std::string& path, const std::string& env_id) {
-  harness::LoadedCheckpoint loaded = harness::read_checkpoint(path);
+  harness::LoadedCheckpoint loaded;
+  try {
+    loaded = harness::read_checkpoint(path);
+  } catch (const std::runtime_error& error) {
+    throw std::invalid_argument(std::string("tl_ss: supervisor_checkpoint: ") + error.what() +
+                                " (expected the .sgckpt of a trained lss agent on the same env)");
+  }
   if (loaded.checkpoint.run.agent != "lss") {
     throw std::invalid_argument("tl_ss: supervisor_checkpoint " + path + " holds a '" + loaded.checkpoint.run.agent +
                                 "' agent, expected 'lss'");
