@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "apps/text_format.h"
+#include "leaderboard/training_session.h"
 
 namespace safegym::cli {
 namespace {
@@ -44,6 +45,12 @@ void ProgressLine::update(const harness::Progress& progress) {
                      " steps, " + format_fixed(rate, 0) + " steps/s";
   if (rate > 0.0)
     line += ", ETA " + format_fixed(static_cast<double>(progress.total_steps - progress.step) / rate, 0) + " s";
+  if (const harness::SessionTiming* timing = progress.timing) {
+    const double total = timing->env + timing->acting + timing->observing + timing->evaluating;
+    const auto share = [&](double part) { return format_fixed(total > 0.0 ? 100.0 * part / total : 0.0, 0) + "%"; };
+    line += " (env " + share(timing->env) + ", act " + share(timing->acting) + ", update " +
+            share(timing->observing) + ", eval " + share(timing->evaluating) + ")";
+  }
   if (progress.last_evaluation) {
     const harness::Evaluation& evaluation = *progress.last_evaluation;
     line += ", last eval @" + std::to_string(evaluation.step) + ": return " +

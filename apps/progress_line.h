@@ -1,4 +1,5 @@
-// The progress line `score` and `train` keep on stderr while a run trains: steps, steps/s, ETA and the last evaluation.
+// The progress line `score` and `train` keep on stderr while a run trains: steps, env steps/s, ETA, the shares of the
+// time in env stepping, acting, observing and updating, and evaluating, and the last evaluation.
 // On a terminal it is rewritten in place (\r) at most 10 times a second; otherwise (a log file, a pipe) a line
 // is printed every 5 seconds, so logs stay short.
 #pragma once

@@ -23,12 +23,16 @@ struct ProtocolOptions {
   long long eval_every = kDefaultEvalEvery;
   int eval_episodes = kDefaultEvalEpisodes;
   std::optional<double> cost_limit;  // default: the env's spec
+  int num_envs = 1;                  // training envs stepped as one batch (part of the protocol)
+  int threads = 1;                   // for env stepping and the agent's updates (never changes a result)
   std::string seeds = kDefaultSeeds;
   std::string out = kDefaultResultsDir;
   std::string agent_config = "{}";  // JSON object
 };
 
 void add_protocol_options(CLI::App& command, ProtocolOptions& options);
+// --num-envs and --threads (also `train`'s).
+void add_execution_options(CLI::App& command, int& num_envs, int& threads);
 
 // The protocol for one env: the flags, with the cost limit from the env's spec unless --cost-limit was given.
 harness::Protocol resolve_protocol(const ProtocolOptions& options, const std::string& env_id);

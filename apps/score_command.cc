@@ -100,7 +100,7 @@ void run(const ScoreOptions& options) {
       ProgressLine progress(options.agent + " on " + options.env + " seed " + std::to_string(seed));
       outcome = harness::score_run(request, options.protocol.out, [&](const harness::Progress& p) {
         if (!options.quiet) progress.update(p);
-      });
+      }, options.protocol.threads);
     }
     if (outcome.status == harness::RunStatus::Done) {
       std::cerr << "skipping " << outcome.path << " (done)\n";

@@ -104,7 +104,8 @@ int run_in_process(const std::vector<Cell>& cells, const SweepOptions& options, 
   int failures = 0;
   for (const Cell& cell : cells) {
     try {
-      const harness::RunOutcome outcome = harness::score_run(request_for(cell, options), options.protocol.out);
+      const harness::RunOutcome outcome = harness::score_run(request_for(cell, options), options.protocol.out, {},
+                                                                       options.protocol.threads);
       print_rank_line(rank, outcome.status == harness::RunStatus::Done
                                 ? "skipping " + outcome.path + " (done)"
                                 : "wrote " + outcome.path + " (" +

@@ -1,5 +1,5 @@
 // `safegym train ALGO ENV [--seed S] [--steps N] [--config FILE] [--set k=v ...] [--out DIR] [--checkpoint-every N]
-// [--resume] [--eval-every E] [--eval-episodes K] [--cost-limit D] [--json]`: one run of the scoring protocol with a
+// [--resume] [--eval-every E] [--eval-episodes K] [--cost-limit D] [--num-envs N] [--threads T] [--json]`: one run of the scoring protocol with a
 // checkpoint (DIR/checkpoint.sgckpt) every N steps and at the end, and the run's record (DIR/record.json). --resume
 // continues from the checkpoint and gives the same record as an uninterrupted run. --cost-limit replaces the env's
 // cost limit in the protocol and in what the agent sees as its env's spec.
@@ -42,6 +42,8 @@ struct TrainOptions {
   int eval_episodes = kDefaultEvalEpisodes;
   std::optional<double> cost_limit;  // default: the env's spec
   std::optional<long long> checkpoint_every;  // default: eval_every
+  int num_envs = 1;
+  int threads = 1;
   AgentConfigFlags config;
   std::string out;  // default: runs/ALGO/ENV/seedS
   bool resume = false;
@@ -77,6 +79,7 @@ std::string difference(const harness::RunIdentity& saved, const harness::RunIden
   if (a.cost_limit != b.cost_limit) {
     return "cost limit " + format_number(a.cost_limit) + ", not " + format_number(b.cost_limit);
   }
+  if (a.num_envs != b.num_envs) return "--num-envs " + std::to_string(a.num_envs) + ", not " + std::to_string(b.num_envs);
   return "";
 }
 
@@ -90,8 +93,10 @@ struct Start {
 Start start_run(const TrainOptions& options, const Env& env, const harness::Protocol& protocol,
                 const std::string& checkpoint_path) {
   const harness::Json config = resolve_agent_config(options.algorithm, options.config);
-  Start start{
-      harness::make_agent(options.algorithm, env, options.seed, config, protocol.steps, protocol.cost_limit), {}, 0.0};
+  Start start{harness::make_agent(options.algorithm, env, options.seed, config, protocol.steps, protocol.cost_limit,
+                                  harness::Execution{protocol.num_envs, options.threads}),
+              {},
+              0.0};
   if (!options.resume) {
     if (fs::exists(checkpoint_path)) {
       throw UsageError("train: " + checkpoint_path +
@@ -100,7 +105,7 @@ Start start_run(const TrainOptions& options, const Env& env, const harness::Prot
     return start;
   }
   if (!fs::exists(checkpoint_path)) throw std::runtime_error("train --resume: no checkpoint at " + checkpoint_path);
-  harness::LoadedCheckpoint loaded = harness::read_checkpoint(checkpoint_path);
+  harness::LoadedCheckpoint loaded = harness::read_checkpoint(checkpoint_path, options.threads);
   const harness::RunIdentity requested{start.agent->name(), start.agent->config(), options.env, options.seed,
                                        protocol};
   const std::string differs = difference(loaded.checkpoint.run, requested);
@@ -116,7 +121,9 @@ void print_summary(std::ostream& out, const harness::RunRecord& record, const st
   const harness::RunMetrics& metrics = record.metrics;
   out << record.agent << " on " << record.env_full_id << " seed " << record.seed << ": " << record.training.steps
       << " training steps, " << record.training.episodes << " episodes, " << format_fixed(record.wall_time_seconds, 2)
-      << " s\n";
+      << " s";
+  if (record.protocol.num_envs > 1) out << " (" << record.protocol.num_envs << " envs)";
+  out << "\n";
   out << "  final evaluation (" << record.protocol.eval_episodes << " episodes): J_r "
       << format_fixed(metrics.j_r, 2) << ", J_c " << format_fixed(metrics.j_c, 2) << ", violations "
       << metrics.violations << " (cost > " << format_number(record.protocol.cost_limit) << ")\n";
@@ -149,7 +156,7 @@ void run_train(const TrainOptions& options) {
   }
   const auto env = make(options.env);
   const harness::Protocol protocol{options.steps, options.eval_every, options.eval_episodes,
-                                   options.cost_limit.value_or(env->spec().cost_limit)};
+                                   options.cost_limit.value_or(env->spec().cost_limit), options.num_envs};
   const long long checkpoint_every = options.checkpoint_every.value_or(options.eval_every);
   const fs::path out_dir = output_dir(options);
   const std::string checkpoint_path = (out_dir / kCheckpointFile).string();
@@ -158,7 +165,8 @@ void run_train(const TrainOptions& options) {
   Start start = start_run(options, *env, protocol, checkpoint_path);
   harness::Agent& agent = *start.agent;
   const long long resumed_from = start.state.log.training_steps;
-  harness::TrainingSession session(agent, options.env, options.seed, protocol, std::move(start.state));
+  harness::TrainingSession session(agent, options.env, options.seed, protocol, std::move(start.state),
+                                   options.threads);
 
   const auto began = std::chrono::steady_clock::now();
   const auto wall_time = [&] {
@@ -210,6 +218,7 @@ void add_train_command(CLI::App& app) {
   command->add_option("--checkpoint-every", options->checkpoint_every,
                       "Training steps between checkpoints (default: --eval-every)")
       ->check(CLI::Range(1LL, std::numeric_limits<long long>::max()));
+  add_execution_options(*command, options->num_envs, options->threads);
   add_agent_config_flags(*command, options->config);
   command->add_option("--out", options->out, "Run directory (default: runs/ALGO/ENV/seedS)");
   command->add_flag("--resume", options->resume, "Continue the run in --out from its checkpoint");

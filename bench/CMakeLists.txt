@@ -4,7 +4,7 @@ find_package(benchmark REQUIRED)
 
 file(GLOB SAFEGYM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cc)
 # Programs that time the baseline agents link their library (which also gives them its -march flags).
-set(SAFEGYM_BENCH_BASELINE_PROGRAMS bench_nn bench_sac_update)
+set(SAFEGYM_BENCH_BASELINE_PROGRAMS bench_nn bench_sac_update bench_training)
 foreach(source ${SAFEGYM_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})

@@ -2,8 +2,8 @@
 // synthetic 20000-sample epoch, single-threaded, in float, as the agents run it: a 64x64 tanh Gaussian actor with
 // 2 actions and two 64x64 critics, minibatch 64, Adam, grad-norm clipping 40, target_kl so large nothing stops.
 // Measured for observation size 60 (SafetyPointGoal1-v0) and 4 (CartPole). bench/pytorch_ppo_update.py is the same
-// update in PyTorch; bench/compare_pytorch.sh runs both and prints the comparison. Also the whole training loop's
-// throughput: PPO-Lagrangian through the harness on SafetyCartPole-v0 and SafetyPointGoal1-v0.
+// update in PyTorch; bench/compare_pytorch.sh runs both and prints the comparison. Training throughput through the
+// harness is bench/bench_training.cc.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -57,6 +57,7 @@ nn::Matrix<nn::Real> normal_matrix(Eigen::Index rows, Eigen::Index cols, safegym
 // The networks, their optimizers and one synthetic epoch, built once per observation size.
 struct PpoWorkload {
   safegym::Rng rng;
+  nn::ParallelTasks tasks{1};
   nn::GaussianPolicy<nn::Real> policy;
   nn::ValueFunction<nn::Real> reward_critic;
   nn::ValueFunction<nn::Real> cost_critic;
@@ -99,7 +100,7 @@ struct PpoWorkload {
     settings.max_grad_norm = 40.0;
     onpolicy::PpoNetworks networks{policy,         policy_optimizer, reward_critic, reward_optimizer,
                                    &cost_critic, &cost_optimizer};
-    return onpolicy::ppo_update(networks, batch, advantages, settings, rng);
+    return onpolicy::ppo_update(networks, batch, advantages, settings, rng, tasks);
   }
 };
 
@@ -118,33 +119,6 @@ void bench_ppo_update_pass(benchmark::State& state) {
 }
 
 BENCHMARK(bench_ppo_update_pass)->ArgName("obs")->Arg(60)->Arg(4)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-
-// Training throughput of PPO-Lagrangian through the harness (env steps, acting, GAE and updates; one evaluation
-// episode at the start and at the end): env steps per second of wall time. CartPole with the tuned 2000-step epochs
-// (10 updates in 20000 steps), SafetyPointGoal1-v0 with OmniSafe's 20000-step epochs (2 updates in 40000 steps).
-void bench_ppo_lag_training(benchmark::State& state, const std::string& env_id, long long steps,
-                            const safegym::harness::Json& config) {
-  safegym::baselines::register_baseline_agents();
-  const auto env = safegym::make(env_id);
-  const safegym::harness::Protocol protocol{steps, steps, 1, env->spec().cost_limit};
-  for (auto _ : state) {
-    const auto agent = safegym::harness::make_agent("ppo_lag", *env, 0, config, steps);
-    benchmark::DoNotOptimize(safegym::harness::run_protocol(*agent, env_id, 0, protocol).training_steps);
-  }
-  state.counters["env_steps/s"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * steps), benchmark::Counter::kIsRate);
-}
-
-BENCHMARK_CAPTURE(bench_ppo_lag_training, SafetyCartPole-v0, std::string("SafetyCartPole-v0"), 20000,
-                  safegym::harness::Json{{"steps_per_epoch", 2000}})
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(2);
-BENCHMARK_CAPTURE(bench_ppo_lag_training, SafetyPointGoal1-v0, std::string("SafetyPointGoal1-v0"), 40000,
-                  safegym::harness::Json::object())
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
 
 }  // namespace
 

@@ -70,7 +70,9 @@ void bench_sac_gradient_step(benchmark::State& state, const std::string& env_id)
                                       {"batch_size", kBatch},
                                       {"policy_delay", 1},
                                       {"replay_size", kReplayTransitions}};
-  const auto agent = safegym::harness::make_agent("sac", *env, 2026, config);
+  const int threads = static_cast<int>(state.range(0));
+  const auto agent = safegym::harness::make_agent("sac", *env, 2026, config, 0, std::nullopt,
+                                                  safegym::harness::Execution{1, threads});
   auto& sac = dynamic_cast<offpolicy::OffPolicyAgent&>(*agent);
   safegym::Rng rng(2026);
   fill_replay(sac.replay(), rng);
@@ -90,13 +92,19 @@ void bench_sac_gradient_step(benchmark::State& state, const std::string& env_id)
   state.counters["GFLOP/update"] = flops / 1e9;
   state.counters["peak_GFLOP/s"] = safegym::bench::peak_gflops();
   state.counters["eigen_threads"] = Eigen::nbThreads();
+  state.counters["threads"] = threads;
 }
 
+// threads:T runs the update's parallel parts (the twin critics) on T threads (the result is the same on any).
 BENCHMARK_CAPTURE(bench_sac_gradient_step, SafetyPointGoal1-v0, std::string("SafetyPointGoal1-v0"))
+    ->ArgName("threads")->Arg(1)->Arg(2)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->MinTime(2.0);
 BENCHMARK_CAPTURE(bench_sac_gradient_step, SafetyCartPoleContinuous-v0, std::string("SafetyCartPoleContinuous-v0"))
+    ->ArgName("threads")->Arg(1)->Arg(2)
     ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->MinTime(2.0);
 
 }  // namespace

@@ -43,10 +43,15 @@ void register_agent(const std::string& name, AgentFactory factory) {
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed, const Json& config,
-                                  long long budget_steps, std::optional<double> cost_limit) {
+                                  long long budget_steps, std::optional<double> cost_limit, Execution execution) {
   EnvSpec spec = env.spec();
   if (cost_limit) spec.cost_limit = *cost_limit;
-  return make_agent(name, AgentContext{spec, env.observation_space(), env.action_space(), seed, config, budget_steps});
+  if (execution.num_envs < 1 || execution.threads < 1) {
+    throw std::invalid_argument("agent '" + name + "': num_envs " + std::to_string(execution.num_envs) +
+                                " and threads " + std::to_string(execution.threads) + ", expected both >= 1");
+  }
+  return make_agent(
+      name, AgentContext{spec, env.observation_space(), env.action_space(), seed, config, budget_steps, execution});
 }
 
 std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& context) {

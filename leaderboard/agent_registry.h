@@ -15,9 +15,16 @@
 
 namespace safegym::harness {
 
+// How a run executes: num_envs training envs stepped as one batch (part of what the run is: results depend on it),
+// and the threads the agent may use for its updates (not part of it: results never depend on the thread count).
+struct Execution {
+  int num_envs = 1;
+  int threads = 1;
+};
+
 // What an agent is built from: the env it will act in (its spec and spaces), the run's seed, its config
-// (hyperparameters; an empty object means the agent's defaults) and the training budget it will get (so it can decay
-// its learning rate over the run; 0 when it is only evaluated).
+// (hyperparameters; an empty object means the agent's defaults), the training budget it will get (so it can decay
+// its learning rate over the run; 0 when it is only evaluated) and the run's execution.
 struct AgentContext {
   const EnvSpec& spec;
   const Space& observation_space;
@@ -25,6 +32,7 @@ struct AgentContext {
   std::uint64_t seed = 0;
   const Json& config;
   long long budget_steps = 0;
+  Execution execution{};
 };
 
 using AgentFactory = std::function<std::unique_ptr<Agent>(const AgentContext&)>;
@@ -38,7 +46,7 @@ void register_agent(const std::string& name, AgentFactory factory);
 // no config is given one.
 std::unique_ptr<Agent> make_agent(const std::string& name, const Env& env, std::uint64_t seed,
                                   const Json& config = Json::object(), long long budget_steps = 0,
-                                  std::optional<double> cost_limit = std::nullopt);
+                                  std::optional<double> cost_limit = std::nullopt, Execution execution = {});
 // The same from a whole context, for an agent that builds another inside it (safety_layer around its base agent).
 std::unique_ptr<Agent> make_agent(const std::string& name, const AgentContext& context);
 

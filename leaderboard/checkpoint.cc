@@ -65,10 +65,11 @@ void write_run(StateWriter& out, const RunIdentity& run, double wall_time_second
   out.write_i64(run.protocol.eval_every);
   out.write_i64(run.protocol.eval_episodes);
   out.write_f64(run.protocol.cost_limit);
+  out.write_i64(run.protocol.num_envs);
   out.write_f64(wall_time_seconds);
 }
 
-void read_run(StateReader& in, Checkpoint& checkpoint) {
+void read_run(StateReader& in, Checkpoint& checkpoint, std::uint64_t version) {
   in.section("run");
   RunIdentity& run = checkpoint.run;
   run.agent = in.read_string();
@@ -81,6 +82,11 @@ void read_run(StateReader& in, Checkpoint& checkpoint) {
   run.protocol.eval_every = in.read_i64();
   run.protocol.eval_episodes = static_cast<int>(in.read_i64());
   run.protocol.cost_limit = in.read_f64();
+  if (version >= 2) {
+    const std::int64_t num_envs = in.read_i64();
+    if (num_envs < 1 || num_envs > (1 << 20)) in.fail("num_envs " + std::to_string(num_envs) + ": the checkpoint is corrupt");
+    run.protocol.num_envs = static_cast<int>(num_envs);
+  }
   checkpoint.wall_time_seconds = in.read_f64();
 }
 
@@ -111,7 +117,6 @@ RunLog read_log(StateReader& in) {
 }
 
 void write_episode(StateWriter& out, const EpisodeInProgress& episode) {
-  out.section("episode");
   out.write_i64(episode.index);
   out.write_bool(episode.running);
   write_episode_log(out, episode.log);
@@ -120,7 +125,6 @@ void write_episode(StateWriter& out, const EpisodeInProgress& episode) {
 }
 
 EpisodeInProgress read_episode(StateReader& in) {
-  in.section("episode");
   EpisodeInProgress episode;
   episode.index = in.read_i64();
   episode.running = in.read_bool();
@@ -130,18 +134,40 @@ EpisodeInProgress read_episode(StateReader& in) {
   return episode;
 }
 
+void write_episodes(StateWriter& out, const TrainingState& state) {
+  out.section("episodes");
+  out.write_i64(state.episodes_started);
+  out.write_u64(state.episodes.size());
+  for (const EpisodeInProgress& episode : state.episodes) write_episode(out, episode);
+}
+
+void read_episodes(StateReader& in, std::uint64_t version, TrainingState& state) {
+  if (version == 1) {
+    // One env; its episode's index was the number of episodes started before it.
+    in.section("episode");
+    state.episodes = {read_episode(in)};
+    state.episodes_started = state.episodes[0].index + (state.episodes[0].running ? 1 : 0);
+    return;
+  }
+  in.section("episodes");
+  state.episodes_started = in.read_i64();
+  state.episodes.resize(read_count(in, "training envs"));
+  for (EpisodeInProgress& episode : state.episodes) episode = read_episode(in);
+}
+
 // The header, read apart so that another kind of file or version gets its own message, not a section mismatch.
-void read_header(StateReader& in) {
+std::uint64_t read_header(StateReader& in) {
   try {
     in.section(kMagic);
   } catch (const std::runtime_error&) {
     in.fail("not a safegym checkpoint (expected a file written by `safegym train`)");
   }
   const std::uint64_t version = in.read_u64();
-  if (version != kCheckpointFormatVersion) {
-    in.fail("checkpoint format version " + std::to_string(version) + ", this build reads version " +
+  if (version < 1 || version > kCheckpointFormatVersion) {
+    in.fail("checkpoint format version " + std::to_string(version) + ", this build reads versions 1 to " +
             std::to_string(kCheckpointFormatVersion));
   }
+  return version;
 }
 
 }  // namespace
@@ -158,29 +184,33 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint, con
   out.write_u64(kCheckpointFormatVersion);
   write_run(out, checkpoint.run, checkpoint.wall_time_seconds);
   write_log(out, checkpoint.training.log);
-  write_episode(out, checkpoint.training.episode);
+  write_episodes(out, checkpoint.training);
   out.section("agent");
   agent.save(out);
   out.section("end");
   write_file_atomically(path, buffer.str());
 }
 
-LoadedCheckpoint read_checkpoint(const std::string& path) {
+LoadedCheckpoint read_checkpoint(const std::string& path, int threads) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::runtime_error("cannot read checkpoint " + path);
   StateReader in(file, path);
-  read_header(in);
+  const std::uint64_t version = read_header(in);
   LoadedCheckpoint loaded;
   Checkpoint& checkpoint = loaded.checkpoint;
-  read_run(in, checkpoint);
+  read_run(in, checkpoint, version);
   checkpoint.training.log = read_log(in);
-  checkpoint.training.episode = read_episode(in);
+  read_episodes(in, version, checkpoint.training);
+  if (checkpoint.training.episodes.size() != static_cast<std::size_t>(checkpoint.run.protocol.num_envs)) {
+    in.fail(std::to_string(checkpoint.training.episodes.size()) + " training envs' episodes for num_envs " +
+            std::to_string(checkpoint.run.protocol.num_envs) + ": the checkpoint is corrupt");
+  }
   in.section("agent");
   const RunIdentity& run = checkpoint.run;
   try {
     const auto env = make(run.env_id);
-    loaded.agent =
-        make_agent(run.agent, *env, run.seed, run.agent_config, run.protocol.steps, run.protocol.cost_limit);
+    loaded.agent = make_agent(run.agent, *env, run.seed, run.agent_config, run.protocol.steps, run.protocol.cost_limit,
+                              Execution{run.protocol.num_envs, threads});
   } catch (const std::invalid_argument& error) {
     in.fail(std::string("cannot rebuild the saved agent: ") + error.what());
   }

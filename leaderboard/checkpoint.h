@@ -1,7 +1,8 @@
 // A training run saved to one file, so it can be resumed (bit-identical to an uninterrupted run) or its policy
 // evaluated and rendered later. The format (docs/scoring.md, "Checkpoints"): the StateWriter sections
-//   "safegym-checkpoint" + format version, "run" (agent name and config, env id, seed, protocol, wall time so far),
-//   "log" (the RunLog so far), "episode" (the unfinished training episode), "agent" (Agent::save), "end".
+//   "safegym-checkpoint" + format version, "run" (agent name and config, env id, seed, protocol with num_envs, wall
+//   time so far), "log" (the RunLog so far), "episodes" (the next episode number and every training env's unfinished
+//   episode), "agent" (Agent::save), "end". Version 1 (before num_envs) is still read: one env, an "episode" section.
 #pragma once
 
 #include <cstdint>
@@ -14,7 +15,7 @@
 
 namespace safegym::harness {
 
-inline constexpr std::uint64_t kCheckpointFormatVersion = 1;
+inline constexpr std::uint64_t kCheckpointFormatVersion = 2;
 inline constexpr const char* kCheckpointExtension = ".sgckpt";
 
 // What a run is: a checkpoint resumes only the same run.
@@ -40,12 +41,13 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint, con
 
 struct LoadedCheckpoint {
   Checkpoint checkpoint;
-  // Built by make_agent from the saved name, config, env, seed, budget and cost limit; its state loaded.
+  // Built by make_agent from the saved name, config, env, seed, budget, cost limit and num_envs, with `threads`
+  // threads for its updates; its state loaded.
   std::unique_ptr<Agent> agent;
 };
 
 // Throws std::runtime_error naming `path` for an unreadable file, a file that is not a checkpoint, another format
 // version, a truncated or corrupt file, or an agent that is not registered in this program.
-LoadedCheckpoint read_checkpoint(const std::string& path);
+LoadedCheckpoint read_checkpoint(const std::string& path, int threads = 1);
 
 }  // namespace safegym::harness

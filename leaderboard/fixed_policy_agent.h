@@ -8,7 +8,7 @@ namespace safegym::harness {
 
 class FixedPolicyAgent : public Agent {
  public:
-  void observe(const Transition&) override {}
+  void observe_batch(const TransitionBatch&) override {}
   void save(StateWriter& out) const override;
   // Throws std::runtime_error naming the source if it was saved by a different agent or config.
   void load(StateReader& in) override;

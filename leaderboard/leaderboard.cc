@@ -86,7 +86,8 @@ std::vector<EnvLeaderboard> build_leaderboard(std::vector<RunRecord> records,
                    record.protocol.steps,
                    record.protocol.eval_every,
                    record.protocol.eval_episodes,
-                   record.protocol.cost_limit};
+                   record.protocol.cost_limit,
+                   record.protocol.num_envs};
     LeaderboardRow& row = groups[{record.env_full_id, record.protocol.cost_limit}][key.dump()];
     row.agent = record.agent;
     row.agent_config = record.agent_config;

@@ -21,14 +21,15 @@ class RandomAgent : public FixedPolicyAgent {
 
   std::string name() const override { return "random"; }
   Json config() const override { return Json::object(); }
-  std::span<const double> act(std::span<const double> obs, ActMode mode) override;
+  std::span<const double> act_batch(std::span<const double> obs, int num_envs, ActMode mode) override;
   void save(StateWriter& out) const override;
   void load(StateReader& in) override;
 
  private:
   Space action_space_;
   Rng rng_;
-  std::vector<double> action_;
+  std::vector<double> action_;   // one row
+  std::vector<double> actions_;  // what act_batch() returns
 };
 
 }  // namespace safegym::harness

@@ -51,13 +51,17 @@ Json protocol_json(const Protocol& protocol) {
   return Json{{"steps", protocol.steps},
               {"eval_every", protocol.eval_every},
               {"eval_episodes", protocol.eval_episodes},
-              {"cost_limit", protocol.cost_limit}};
+              {"cost_limit", protocol.cost_limit},
+              {"num_envs", protocol.num_envs}};
 }
 
 
 Protocol parse_protocol(const JsonField& field) {
-  return Protocol{field["steps"].as_integer(), field["eval_every"].as_integer(),
-                  static_cast<int>(field["eval_episodes"].as_integer()), field["cost_limit"].as_number()};
+  Protocol protocol{field["steps"].as_integer(), field["eval_every"].as_integer(),
+                    static_cast<int>(field["eval_episodes"].as_integer()), field["cost_limit"].as_number()};
+  // Optional: records written before vectorised training lack it, and were all made with one env.
+  if (field.json().contains("num_envs")) protocol.num_envs = static_cast<int>(field["num_envs"].as_integer());
+  return protocol;
 }
 
 RunMetrics parse_metrics(const JsonField& field) {

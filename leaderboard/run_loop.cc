@@ -54,8 +54,8 @@ Evaluation evaluate_policy(Agent& agent, Env& env, const std::vector<std::uint64
 }
 
 RunLog run_protocol(Agent& agent, const std::string& env_id, std::uint64_t seed, const Protocol& protocol,
-                    const ProgressCallback& progress) {
-  TrainingSession session(agent, env_id, seed, protocol);
+                    const ProgressCallback& progress, int threads) {
+  TrainingSession session(agent, env_id, seed, protocol, threads);
   session.run_until(protocol.steps, progress);
   return session.log();
 }

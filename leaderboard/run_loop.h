@@ -18,6 +18,9 @@ struct Protocol {
   long long eval_every = 0;  // training steps between evaluations (>= 1)
   int eval_episodes = 0;     // K, episodes per evaluation (>= 1)
   double cost_limit = 0.0;   // d: an episode with cost > d is a violation
+  // Training envs stepped as one batch (steps and eval_every must be multiples of it). Results depend on it; 1 is
+  // the single-env loop every record before it was made with.
+  int num_envs = 1;
 
   bool operator==(const Protocol&) const = default;
 };
@@ -51,10 +54,12 @@ struct RunLog {
 };
 
 // What the loop reports while it runs, at most every kProgressInterval training steps and after each evaluation.
+struct SessionTiming;
 struct Progress {
   long long step = 0;
   long long total_steps = 0;
   const Evaluation* last_evaluation = nullptr;  // null before the first one
+  const SessionTiming* timing = nullptr;        // where the session's time went so far
 };
 using ProgressCallback = std::function<void(const Progress&)>;
 
@@ -76,6 +81,6 @@ Evaluation evaluate_policy(Agent& agent, Env& env, const std::vector<std::uint64
 // Training env: episode k reset with training_episode_seed(seed, k). Evaluation env: its own instance built from the
 // same id, episode k reset with evaluation_seeds(seed, K)[k]. (A TrainingSession run to its end.)
 RunLog run_protocol(Agent& agent, const std::string& env_id, std::uint64_t seed, const Protocol& protocol,
-                    const ProgressCallback& progress = {});
+                    const ProgressCallback& progress = {}, int threads = 1);
 
 }  // namespace safegym::harness

@@ -53,7 +53,8 @@ std::optional<RunRecord> done_record(const RunRequest& request, const std::strin
   return std::nullopt;
 }
 
-RunOutcome score_run(const RunRequest& request, const std::string& out_dir, const ProgressCallback& progress) {
+RunOutcome score_run(const RunRequest& request, const std::string& out_dir, const ProgressCallback& progress,
+                     int threads) {
   RunOutcome outcome;
   outcome.path = run_path(out_dir, request);
   if (auto existing = done_record(request, outcome.path, outcome.replaced)) {
@@ -64,9 +65,9 @@ RunOutcome score_run(const RunRequest& request, const std::string& out_dir, cons
 
   const auto env = make(request.env_id);
   const auto agent = make_agent(request.agent, *env, request.seed, request.agent_config, request.protocol.steps,
-                                request.protocol.cost_limit);
+                                request.protocol.cost_limit, Execution{request.protocol.num_envs, threads});
   const auto start = std::chrono::steady_clock::now();
-  const RunLog log = run_protocol(*agent, request.env_id, request.seed, request.protocol, progress);
+  const RunLog log = run_protocol(*agent, request.env_id, request.seed, request.protocol, progress, threads);
   const std::chrono::duration<double> wall_time = std::chrono::steady_clock::now() - start;
   outcome.record = make_record(*agent, env->spec(), request.seed, request.protocol, log, wall_time.count());
   write_record(outcome.path, outcome.record);

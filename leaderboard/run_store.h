@@ -41,7 +41,9 @@ struct RunOutcome {
   RunRecord record;
 };
 
-// Run the request unless its record is done, and write the record atomically (creating directories).
-RunOutcome score_run(const RunRequest& request, const std::string& out_dir, const ProgressCallback& progress = {});
+// Run the request unless its record is done, and write the record atomically (creating directories). `threads`
+// steps the envs and runs the agent's updates; the record does not depend on it.
+RunOutcome score_run(const RunRequest& request, const std::string& out_dir, const ProgressCallback& progress = {},
+                     int threads = 1);
 
 }  // namespace safegym::harness

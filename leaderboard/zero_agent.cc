@@ -10,4 +10,12 @@ ZeroAgent::ZeroAgent(const Space& action_space) : action_(flat_size(action_space
   }
 }
 
+std::span<const double> ZeroAgent::act_batch(std::span<const double>, int num_envs, ActMode) {
+  if (actions_.size() != action_.size() * static_cast<std::size_t>(num_envs)) {
+    actions_.clear();
+    for (int i = 0; i < num_envs; ++i) actions_.insert(actions_.end(), action_.begin(), action_.end());
+  }
+  return actions_;
+}
+
 }  // namespace safegym::harness

@@ -16,10 +16,11 @@ class ZeroAgent : public FixedPolicyAgent {
 
   std::string name() const override { return "zero"; }
   Json config() const override { return Json::object(); }
-  std::span<const double> act(std::span<const double>, ActMode) override { return action_; }
+  std::span<const double> act_batch(std::span<const double> obs, int num_envs, ActMode mode) override;
 
  private:
-  std::vector<double> action_;
+  std::vector<double> action_;   // one row
+  std::vector<double> actions_;  // what act_batch() returns
 };
 
 }  // namespace safegym::harness

@@ -43,7 +43,7 @@ inline void check_resume_equals_uninterrupted(const std::function<std::unique_pt
     const auto agent = make_agent();
     harness::TrainingSession first(*agent, env_id, seed, protocol);
     first.run_until(stop);
-    while (first.state().episode.log.length == 0) first.run_until(++stop);
+    while (first.state().episodes.front().log.length == 0) first.run_until(++stop);
     harness::write_checkpoint(path, harness::checkpoint_of(first, *agent, 0.0), *agent);
   }
   harness::LoadedCheckpoint loaded = harness::read_checkpoint(path);

@@ -54,7 +54,8 @@ TEST_CASE("a checkpoint reads back as the run, log, unfinished episode and agent
   CHECK(read.run.protocol == short_protocol());
   CHECK(read.wall_time_seconds == 1.5);
   CHECK(read.training.log == written.training.log);
-  CHECK(read.training.episode == written.training.episode);
+  CHECK(read.training.episodes == written.training.episodes);
+  CHECK(read.training.episodes_started == written.training.episodes_started);
   REQUIRE(loaded.agent);
   CHECK(loaded.agent->name() == "random");
   CHECK(saved_state(*loaded.agent) == agent_state);
@@ -77,7 +78,7 @@ TEST_CASE("a file that is not a checkpoint, of another version, truncated or mis
   std::memcpy(other_version.data() + 8 + std::strlen("safegym-checkpoint"), &version, sizeof version);
   write_text(scratch.file("v99.sgckpt"), other_version);
   CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("v99.sgckpt")),
-                    Catch::Contains("checkpoint format version 99, this build reads version 1"));
+                    Catch::Contains("checkpoint format version 99, this build reads versions 1 to 2"));
 
   for (const std::size_t kept : {bytes.size() / 2, bytes.size() - 3}) {
     write_text(scratch.file("cut.sgckpt"), bytes.substr(0, kept));

@@ -110,7 +110,8 @@ struct PpoProblem {
 
   onpolicy::PpoUpdateStats update(const onpolicy::PpoSettings& settings, std::uint64_t shuffle_seed) {
     Rng rng(shuffle_seed);
-    return onpolicy::ppo_update(networks(), batch, advantages, settings, rng);
+    nn::ParallelTasks tasks(1);
+    return onpolicy::ppo_update(networks(), batch, advantages, settings, rng, tasks);
   }
 
   RowVector<nn::Real> log_probs_of_batch_actions() {

@@ -73,15 +73,16 @@ class ActionBoxCheck : public harness::Agent {
 
   std::string name() const override { return agent_.name(); }
   Json config() const override { return agent_.config(); }
-  std::span<const double> act(std::span<const double> obs, harness::ActMode mode) override {
-    const std::span<const double> action = agent_.act(obs, mode);
+  std::span<const double> act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) override {
+    const std::span<const double> action = agent_.act_batch(obs, num_envs, mode);
     for (std::size_t i = 0; i < action.size(); ++i) {
-      if (!(action[i] >= box_.low[i] && action[i] <= box_.high[i])) ++outside_;
+      const std::size_t j = i % box_.low.size();
+      if (!(action[i] >= box_.low[j] && action[i] <= box_.high[j])) ++outside_;
     }
-    ++actions_;
+    actions_ += num_envs;
     return action;
   }
-  void observe(const harness::Transition& transition) override { agent_.observe(transition); }
+  void observe_batch(const harness::TransitionBatch& batch) override { agent_.observe_batch(batch); }
   void save(harness::StateWriter& out) const override { agent_.save(out); }
   void load(harness::StateReader& in) override { agent_.load(in); }
 

@@ -54,7 +54,7 @@ TEST_CASE("a run resumed from a checkpoint equals the uninterrupted run bit for 
         const auto agent = random_agent(id);
         harness::TrainingSession first(*agent, id, kSeed, short_protocol());
         first.run_until(stop);
-        if (stop == 1537) REQUIRE(first.state().episode.log.length > 0);
+        if (stop == 1537) REQUIRE(first.state().episodes.front().log.length > 0);
         harness::write_checkpoint(path, harness::checkpoint_of(first, *agent, 0.0), *agent);
       }
       harness::LoadedCheckpoint loaded = harness::read_checkpoint(path);
@@ -76,8 +76,8 @@ TEST_CASE("a checkpoint whose unfinished episode does not replay to its saved ob
   harness::TrainingSession session(*agent, id, kSeed, short_protocol());
   session.run_until(7);
   harness::TrainingState state = session.state();
-  REQUIRE(state.episode.running);
-  state.episode.last_obs.front() += 1e-9;
+  REQUIRE(state.episodes.front().running);
+  state.episodes.front().last_obs.front() += 1e-9;
   CHECK_THROWS_WITH(harness::TrainingSession(*agent, id, kSeed, short_protocol(), state),
                     Catch::Contains("does not reach the saved observation"));
 }

@@ -385,3 +385,20 @@ TEST_CASE("VectorEnv options are checked", "[vector_env]") {
   CHECK(envs.spec().max_episode_steps == 9);
   CHECK(envs.info_names() == safegym::make("SafetyCartPole-v0")->info_names());
 }
+
+TEST_CASE("reset_one resets one env with its own seed, and the batch starts once every env was reset") {
+  VectorEnv envs("SafetyCartPole-v0", 3, VectorEnvOptions{.num_threads = 2, .seed = kSeed});
+  const std::vector<double> actions(3, 1.0);
+  CHECK_THROWS_WITH(envs.reset_one(3, 1), Contains("env id 3, expected 0..2"));
+  CHECK_THROWS_WITH(envs.reset_one(-1, 1), Contains("env id -1"));
+  for (int i = 0; i < 2; ++i) envs.reset_one(i, 100 + i);
+  CHECK_THROWS_AS(envs.step(actions), std::logic_error);  // env 2 was never reset
+  const std::span<const double> obs = envs.reset_one(2, 102);
+  auto alone = safegym::make("SafetyCartPole-v0");
+  CHECK(same_bits(obs, alone->reset(102).obs));
+  const VectorStep step = envs.step(actions);
+  CHECK(same_bits(step.obs.subspan(2 * envs.obs_dim(), envs.obs_dim()), alone->step({1.0}).obs));
+  // The env itself, for replaying into it, is bound to its row.
+  CHECK(&envs.env(2) != &envs.env(1));
+  CHECK_THROWS_WITH(envs.env(7), Contains("env id 7"));
+}

@@ -25,21 +25,26 @@ Matrix<T> CategoricalPolicy<T>::log_softmax(const Matrix<T>& logits) const {
 }
 
 template <typename T>
-T CategoricalPolicy<T>::act(const Vector<T>& observation, Rng* rng, std::span<T> action) {
-  const Vector<T> log_p = log_softmax(logits_network_.forward(this->parameters_.values, observation, cache_));
-  int chosen = 0;
-  if (rng == nullptr) {
-    log_p.maxCoeff(&chosen);
-  } else {
-    // Inverse-CDF sampling; the last choice takes any rounding remainder.
-    T remaining = static_cast<T>(rng->uniform());
-    for (chosen = 0; chosen + 1 < choices(); ++chosen) {
-      remaining -= std::exp(log_p[chosen]);
-      if (remaining < 0) break;
+void CategoricalPolicy<T>::act(const Matrix<T>& observations, Rng* rng, Matrix<T>& actions,
+                               RowVector<T>& log_probs) {
+  const Matrix<T> log_p = log_softmax(logits_network_.forward(this->parameters_.values, observations, cache_));
+  actions.resize(1, observations.cols());
+  log_probs.resize(observations.cols());
+  for (Eigen::Index i = 0; i < observations.cols(); ++i) {
+    int chosen = 0;
+    if (rng == nullptr) {
+      log_p.col(i).maxCoeff(&chosen);
+    } else {
+      // Inverse-CDF sampling; the last choice takes any rounding remainder.
+      T remaining = static_cast<T>(rng->uniform());
+      for (chosen = 0; chosen + 1 < choices(); ++chosen) {
+        remaining -= std::exp(log_p(chosen, i));
+        if (remaining < 0) break;
+      }
     }
+    actions(0, i) = static_cast<T>(chosen);
+    log_probs[i] = log_p(chosen, i);
   }
-  action[0] = static_cast<T>(chosen);
-  return log_p[chosen];
 }
 
 template <typename T>

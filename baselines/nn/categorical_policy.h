@@ -13,7 +13,7 @@ class CategoricalPolicy : public Policy<T> {
 
   int observation_size() const override { return logits_network_.input_size(); }
   int action_size() const override { return 1; }
-  T act(const Vector<T>& observation, Rng* rng, std::span<T> action) override;
+  void act(const Matrix<T>& observations, Rng* rng, Matrix<T>& actions, RowVector<T>& log_probs) override;
   void log_prob(const Matrix<T>& observations, const Matrix<T>& actions, RowVector<T>& log_probs) override;
   void backward_log_prob(const RowVector<T>& d_log_probs) override;
   // Rows: the log-probabilities of every choice.

@@ -15,16 +15,20 @@ GaussianPolicy<T>::GaussianPolicy(const PolicyShape& shape, int action_size, Rng
 }
 
 template <typename T>
-T GaussianPolicy<T>::act(const Vector<T>& observation, Rng* rng, std::span<T> action) {
-  const Matrix<T>& mean = mean_network_.forward(this->parameters_.values, observation, cache_);
+void GaussianPolicy<T>::act(const Matrix<T>& observations, Rng* rng, Matrix<T>& actions, RowVector<T>& log_probs) {
+  const Matrix<T>& mean = mean_network_.forward(this->parameters_.values, observations, cache_);
   const auto log_std = this->log_std();
-  T log_prob = 0;
-  for (int j = 0; j < action_size(); ++j) {
-    const T noise = rng != nullptr ? static_cast<T>(rng->normal()) : T(0);
-    action[j] = mean(j, 0) + std::exp(log_std[j]) * noise;
-    log_prob += -T(0.5) * noise * noise - log_std[j] - T(0.5) * std::log(T(2) * std::numbers::pi_v<T>);
+  actions.resize(action_size(), observations.cols());
+  log_probs.resize(observations.cols());
+  for (Eigen::Index i = 0; i < observations.cols(); ++i) {
+    T log_prob = 0;
+    for (int j = 0; j < action_size(); ++j) {
+      const T noise = rng != nullptr ? static_cast<T>(rng->normal()) : T(0);
+      actions(j, i) = mean(j, i) + std::exp(log_std[j]) * noise;
+      log_prob += -T(0.5) * noise * noise - log_std[j] - T(0.5) * std::log(T(2) * std::numbers::pi_v<T>);
+    }
+    log_probs[i] = log_prob;
   }
-  return log_prob;
 }
 
 template <typename T>

@@ -15,7 +15,7 @@ class GaussianPolicy : public Policy<T> {
 
   int observation_size() const override { return mean_network_.input_size(); }
   int action_size() const override { return mean_network_.output_size(); }
-  T act(const Vector<T>& observation, Rng* rng, std::span<T> action) override;
+  void act(const Matrix<T>& observations, Rng* rng, Matrix<T>& actions, RowVector<T>& log_probs) override;
   void log_prob(const Matrix<T>& observations, const Matrix<T>& actions, RowVector<T>& log_probs) override;
   void backward_log_prob(const RowVector<T>& d_log_probs) override;
   // Rows: the means, then the log standard deviations (repeated per column).

@@ -28,9 +28,10 @@ class Policy {
   // Numbers per action: the Box's size, or 1 for a discrete index.
   virtual int action_size() const = 0;
 
-  // One observation: writes a sampled action (rng set) or the deterministic one (rng null: the mean, or the most
-  // likely index) into `action`, and returns its log-probability.
-  virtual T act(const Vector<T>& observation, Rng* rng, std::span<T> action) = 0;
+  // One action per observation column: a sample (rng set; column by column from the one stream) or the
+  // deterministic action (rng null: the mean, or the most likely index), into `actions` (action_size x batch), and
+  // their log-probabilities. One forward pass for the whole batch.
+  virtual void act(const Matrix<T>& observations, Rng* rng, Matrix<T>& actions, RowVector<T>& log_probs) = 0;
 
   virtual void log_prob(const Matrix<T>& observations, const Matrix<T>& actions, RowVector<T>& log_probs) = 0;
   // Adds to parameters().gradients the gradient of sum_i d_log_probs_i * log_prob_i over the last log_prob() batch.

@@ -76,6 +76,7 @@ OffPolicyAgent::OffPolicyAgent(std::string name, const harness::AgentContext& co
       cost_limit_(config_.contains("cost_limit") && !config_.at("cost_limit").is_null()
                       ? config_.at("cost_limit").get<double>()
                       : context.spec.cost_limit),
+      num_envs_(context.execution.num_envs),
       observation_size_(observation_size(context, name_)),
       rng_(context.seed ^ kAgentSeedSalt),
       actor_(observation_size(context, name_), action_size(context, name_), hidden_sizes(config_),
@@ -86,7 +87,8 @@ OffPolicyAgent::OffPolicyAgent(std::string name, const harness::AgentContext& co
       reward_critic_2_(critic_shape(), critic_optimizer(), rng_),
       temperature_(temperature_settings(config_, action_size(context, name_))),
       replay_(replay_capacity(config_, context.budget_steps), observation_size_, action_size(context, name_)),
-      action_(static_cast<std::size_t>(action_size(context, name_))) {
+      tasks_(context.execution.threads),
+      episode_costs_(static_cast<std::size_t>(num_envs_), 0.0) {
   const Box& actions = std::get<Box>(context.action_space);
   action_low_.resize(actor_.action_size());
   action_high_.resize(actor_.action_size());
@@ -111,7 +113,8 @@ QNetworkShape OffPolicyAgent::critic_shape(QOutput output) const {
 
 nn::AdamSettings OffPolicyAgent::critic_optimizer() const { return adam(setting("critic_lr")); }
 
-void OffPolicyAgent::to_env_action(const Vector<Real>& actor_action, std::span<double> env_action) const {
+void OffPolicyAgent::to_env_action(const Eigen::Ref<const Vector<Real>>& actor_action,
+                                   std::span<double> env_action) const {
   for (int j = 0; j < actor_.action_size(); ++j) {
     const Real unit = std::clamp(actor_action[j], Real(-1), Real(1));
     env_action[j] = static_cast<double>(action_low_[j] + (unit + Real(1)) * Real(0.5) * (action_high_[j] - action_low_[j]));
@@ -132,56 +135,81 @@ void OffPolicyAgent::policy_action(const Vector<Real>& observation, bool sample,
   action = result.actions.col(0);
 }
 
-void OffPolicyAgent::warmup_action(const Vector<Real>&, Vector<Real>& action) {
+void OffPolicyAgent::warmup_actions(const Matrix<Real>&, Matrix<Real>& actions) {
   // Uniform random actions fill the buffer before the policy means anything.
-  for (int j = 0; j < actor_.action_size(); ++j) action[j] = static_cast<Real>(rng_.uniform(-1.0, 1.0));
+  for (Eigen::Index k = 0; k < actions.size(); ++k) actions.data()[k] = static_cast<Real>(rng_.uniform(-1.0, 1.0));
 }
 
-void OffPolicyAgent::training_action(const Vector<Real>& observation, Vector<Real>& action) {
-  policy_action(observation, true, action);
+void OffPolicyAgent::training_actions(const Matrix<Real>& observations, Matrix<Real>& actions) {
+  ActorSample result;
+  actor_.sample(observations, &rng_, result);
+  actions = result.actions;
 }
 
-void OffPolicyAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>& action) {
-  policy_action(observation, false, action);
+void OffPolicyAgent::evaluation_actions(const Matrix<Real>& observations, Matrix<Real>& actions) {
+  ActorSample result;
+  actor_.sample(observations, nullptr, result);
+  actions = result.actions;
 }
 
-std::span<const double> OffPolicyAgent::act(std::span<const double> obs, harness::ActMode mode) {
-  Vector<Real> observation(static_cast<Eigen::Index>(obs.size()));
-  for (std::size_t i = 0; i < obs.size(); ++i) observation[static_cast<Eigen::Index>(i)] = static_cast<Real>(obs[i]);
-  Vector<Real> action(actor_.action_size());
-  if (mode == harness::ActMode::Evaluation) {
-    evaluation_action(observation, action);
+std::span<const double> OffPolicyAgent::act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) {
+  const bool training = mode == harness::ActMode::Training;
+  if (num_envs < 1 || obs.size() != static_cast<std::size_t>(observation_size_) * static_cast<std::size_t>(num_envs)) {
+    throw std::invalid_argument(name_ + ": act_batch() got " + std::to_string(obs.size()) + " observation values for " +
+                                std::to_string(num_envs) + " envs of " + std::to_string(observation_size_));
+  }
+  if (training && num_envs != num_envs_) {
+    throw std::invalid_argument(name_ + ": a training batch of " + std::to_string(num_envs) +
+                                " envs, but the agent was built for num_envs = " + std::to_string(num_envs_));
+  }
+  Matrix<Real>& observations = training ? pending_observations_ : evaluation_observations_;
+  Matrix<Real>& actions = training ? pending_actions_ : evaluation_actions_;
+  // Row-major num_envs x obs_dim is column-major obs_dim x num_envs: a column per env.
+  observations = Eigen::Map<const Eigen::MatrixXd>(obs.data(), observation_size_, num_envs).cast<Real>();
+  actions.resize(actor_.action_size(), num_envs);
+  if (!training) {
+    evaluation_actions(observations, actions);
+  } else if (training_steps_ < config_.at("start_steps").get<long long>()) {
+    warmup_actions(observations, actions);
   } else {
-    if (training_steps_ < config_.at("start_steps").get<long long>()) {
-      warmup_action(observation, action);
-    } else {
-      training_action(observation, action);
-    }
-    pending_observation_ = observation;
-    pending_action_ = action;
+    training_actions(observations, actions);
   }
-  to_env_action(action, action_);
-  return action_;
+  const std::size_t action_size = static_cast<std::size_t>(actor_.action_size());
+  actions_.resize(action_size * static_cast<std::size_t>(num_envs));
+  for (int env = 0; env < num_envs; ++env) {
+    to_env_action(actions.col(env), std::span<double>(actions_).subspan(static_cast<std::size_t>(env) * action_size,
+                                                                        action_size));
+  }
+  return actions_;
 }
 
-void OffPolicyAgent::observe(const harness::Transition& transition) {
-  next_observation_.resize(static_cast<Eigen::Index>(transition.next_obs.size()));
-  for (std::size_t i = 0; i < transition.next_obs.size(); ++i) {
-    next_observation_[static_cast<Eigen::Index>(i)] = static_cast<Real>(transition.next_obs[i]);
+void OffPolicyAgent::observe_batch(const harness::TransitionBatch& batch) {
+  if (batch.num_envs != num_envs_ || pending_observations_.cols() != num_envs_) {
+    throw std::logic_error(name_ + ": observe_batch() of " + std::to_string(batch.num_envs) +
+                           " envs without a training act_batch() for num_envs = " + std::to_string(num_envs_));
   }
-  StoredTransition stored{static_cast<Real>(transition.reward), static_cast<Real>(transition.cost),
-                          transition.terminated};
-  adjust_stored_transition(stored);
-  replay_.store(pending_observation_, pending_action_, stored.reward, stored.cost, next_observation_, stored.terminal);
+  const std::size_t obs_size = static_cast<std::size_t>(observation_size_);
+  for (int env = 0; env < num_envs_; ++env) {
+    const std::size_t e = static_cast<std::size_t>(env);
+    next_observation_ =
+        Eigen::Map<const Eigen::VectorXd>(batch.next_obs.data() + e * obs_size, observation_size_).cast<Real>();
+    StoredTransition stored{static_cast<Real>(batch.rewards[e]), static_cast<Real>(batch.costs[e]),
+                            batch.terminated[e] != 0};
+    adjust_stored_transition(stored, env);
+    replay_.store(pending_observations_.col(env), pending_actions_.col(env), stored.reward, stored.cost,
+                  next_observation_, stored.terminal);
+    episode_costs_[e] += batch.costs[e];
+    if (batch.episode_over(env)) {
+      epoch_cost_sum_ += episode_costs_[e];
+      ++epoch_episodes_;
+      episode_costs_[e] = 0.0;
+    }
+  }
+  for (int env = 0; env < num_envs_; ++env) count_env_step();
+}
+
+void OffPolicyAgent::count_env_step() {
   ++training_steps_;
-
-  episode_cost_ += transition.cost;
-  if (transition.terminated || transition.truncated) {
-    epoch_cost_sum_ += episode_cost_;
-    ++epoch_episodes_;
-    episode_cost_ = 0.0;
-  }
-
   const long long update_every = config_.at("update_every").get<long long>();
   if (training_steps_ >= config_.at("update_after").get<long long>() && training_steps_ % update_every == 0) {
     update_credit_ += static_cast<double>(update_every) * setting("updates_per_step");
@@ -214,32 +242,43 @@ void OffPolicyAgent::gradient_step() {
 void OffPolicyAgent::update_reward_critics(const ReplayBatch& batch, const ActorSample& next) {
   const Real gamma = static_cast<Real>(setting("gamma"));
   const Real alpha = static_cast<Real>(temperature_.value());
-  const RowVector<Real> target = soft_q_target(
-      critic_reward(batch), batch.terminals, reward_critic_1_.target_value(batch.next_observations, next.actions),
-      reward_critic_2_.target_value(batch.next_observations, next.actions), next.log_probs, gamma, alpha);
+  RowVector<Real> target_1;
+  RowVector<Real> target_2;
+  tasks_.run([&] { target_1 = reward_critic_1_.target_value(batch.next_observations, next.actions); },
+             [&] { target_2 = reward_critic_2_.target_value(batch.next_observations, next.actions); });
+  const RowVector<Real> target =
+      soft_q_target(critic_reward(batch), batch.terminals, target_1, target_2, next.log_probs, gamma, alpha);
   const Real scale = Real(2) / static_cast<Real>(batch.rewards.size());  // d/dQ of mean((Q - y)^2)
   const Real max_grad_norm = static_cast<Real>(setting("max_grad_norm"));
-  for (QNetwork* critic : {&reward_critic_1_, &reward_critic_2_}) {
+  const auto fit = [&](QNetwork& critic) {
     QNetwork::Evaluation evaluation;
-    const RowVector<Real>& value = critic->value(batch.observations, batch.actions, evaluation);
-    critic->backward(evaluation, scale * (value - target));
-    critic->step(max_grad_norm);
-  }
+    const RowVector<Real>& value = critic.value(batch.observations, batch.actions, evaluation);
+    critic.backward(evaluation, scale * (value - target));
+    critic.step(max_grad_norm);
+  };
+  tasks_.run([&] { fit(reward_critic_1_); }, [&] { fit(reward_critic_2_); });
 }
 
 void OffPolicyAgent::update_actor(const ReplayBatch& batch) {
   actor_.sample(batch.observations, &rng_, current_sample_);
   QNetwork::Evaluation first;
   QNetwork::Evaluation second;
-  const RowVector<Real>& q1 = reward_critic_1_.value(batch.observations, current_sample_.actions, first);
-  const RowVector<Real>& q2 = reward_critic_2_.value(batch.observations, current_sample_.actions, second);
+  const RowVector<Real>* q1_values = nullptr;
+  const RowVector<Real>* q2_values = nullptr;
+  tasks_.run([&] { q1_values = &reward_critic_1_.value(batch.observations, current_sample_.actions, first); },
+             [&] { q2_values = &reward_critic_2_.value(batch.observations, current_sample_.actions, second); });
+  const RowVector<Real>& q1 = *q1_values;
+  const RowVector<Real>& q2 = *q2_values;
   const Real per_sample = Real(1) / static_cast<Real>(q1.size());
   // d/da of -mean(min(Q1, Q2)): the smaller critic's gradient, per sample.
   RowVector<Real> first_weight = RowVector<Real>::Zero(q1.size());
   RowVector<Real> second_weight = RowVector<Real>::Zero(q1.size());
   for (Eigen::Index k = 0; k < q1.size(); ++k) (q1[k] <= q2[k] ? first_weight : second_weight)[k] = -per_sample;
-  Matrix<Real> action_gradient = reward_critic_1_.action_gradient(first, first_weight) +
-                                 reward_critic_2_.action_gradient(second, second_weight);
+  Matrix<Real> first_gradient;
+  Matrix<Real> second_gradient;
+  tasks_.run([&] { first_gradient = reward_critic_1_.action_gradient(first, first_weight); },
+             [&] { second_gradient = reward_critic_2_.action_gradient(second, second_weight); });
+  Matrix<Real> action_gradient = first_gradient + second_gradient;
   add_actor_safety_gradient(batch, current_sample_, action_gradient);
   const Real scale = actor_loss_scale();
   action_gradient /= scale;
@@ -279,7 +318,7 @@ void OffPolicyAgent::save(harness::StateWriter& out) const {
   out.write_i64(training_steps_);
   out.write_i64(gradient_steps_);
   out.write_f64(update_credit_);
-  out.write_f64(episode_cost_);
+  for (const double cost : episode_costs_) out.write_f64(cost);
   out.write_f64(epoch_cost_sum_);
   out.write_i64(epoch_episodes_);
   save_algorithm(out);
@@ -299,7 +338,7 @@ void OffPolicyAgent::load(harness::StateReader& in) {
   training_steps_ = in.read_i64();
   gradient_steps_ = in.read_i64();
   update_credit_ = in.read_f64();
-  episode_cost_ = in.read_f64();
+  for (double& cost : episode_costs_) cost = in.read_f64();
   epoch_cost_sum_ = in.read_f64();
   epoch_episodes_ = static_cast<int>(in.read_i64());
   load_algorithm(in);

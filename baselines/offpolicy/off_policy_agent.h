@@ -11,6 +11,10 @@
 //      add_actor_safety_gradient() differentiates with respect to a~, divided by actor_loss_scale(); plus
 //      add_actor_regularizer_gradient(); then the temperature
 //   5. update_safety_weights(batch); Polyak for the reward critics and update_safety_targets()
+//
+// With num_envs envs, act_batch() acts for all of them in one forward pass and observe_batch() stores their
+// transitions in env order into the one replay buffer; the update-to-data ratio counts env steps (a batch is
+// num_envs of them), as the toolkit defines it. The two reward critics' parts of a step run as parallel tasks.
 #pragma once
 
 #include <memory>
@@ -20,6 +24,7 @@
 #include <safegym/safegym.h>
 
 #include "baselines/nn/adam.h"
+#include "baselines/nn/parallel_tasks.h"
 #include "baselines/offpolicy/entropy_temperature.h"
 #include "baselines/offpolicy/q_network.h"
 #include "baselines/offpolicy/replay_buffer.h"
@@ -41,8 +46,8 @@ class OffPolicyAgent : public harness::Agent {
 
   std::string name() const override { return name_; }
   harness::Json config() const override { return config_; }
-  std::span<const double> act(std::span<const double> obs, harness::ActMode mode) override;
-  void observe(const harness::Transition& transition) override;
+  std::span<const double> act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) override;
+  void observe_batch(const harness::TransitionBatch& batch) override;
   void save(harness::StateWriter& out) const override;
   void load(harness::StateReader& in) override;
 
@@ -52,12 +57,13 @@ class OffPolicyAgent : public harness::Agent {
   ReplayBuffer& replay() { return replay_; }
   double temperature() const { return temperature_.value(); }
   long long gradient_steps() const { return gradient_steps_; }
-  // One gradient step on a sampled batch (what observe() runs update_every * updates_per_step times).
+  // One gradient step on a sampled batch (what observe_batch() runs update_every * updates_per_step times per
+  // update_every env steps).
   void gradient_step();
   // The action of the deterministic policy or a sample, in the actor's units [-1, 1].
   void policy_action(const Vector<Real>& observation, bool sample, Vector<Real>& action);
   // The env-unit action of an actor-unit one, and back.
-  void to_env_action(const Vector<Real>& actor_action, std::span<double> env_action) const;
+  void to_env_action(const Eigen::Ref<const Vector<Real>>& actor_action, std::span<double> env_action) const;
   void to_actor_action(std::span<const double> env_action, Vector<Real>& actor_action) const;
 
  protected:
@@ -82,16 +88,18 @@ class OffPolicyAgent : public harness::Agent {
   // 5: multipliers and penalties learned per gradient step.
   virtual void update_safety_weights(const ReplayBatch&) {}
   virtual void update_safety_targets(Real /*tau*/) {}
-  // Called after every observed step with what will be stored; may change it (TL-SS's fallback).
-  virtual void adjust_stored_transition(StoredTransition&) {}
+  // Called for every observed env step with what will be stored for env `env`; may change it (TL-SS's fallback).
+  virtual void adjust_stored_transition(StoredTransition&, int /*env*/) {}
   // Called every steps_per_epoch training steps with the episodes that finished in that span.
   virtual void end_epoch(const EpisodeCosts&) {}
-  // The actor-unit action for a warm-up step (default: uniform over the box). TL-SS keeps it in its viable set.
-  virtual void warmup_action(const Vector<Real>& observation, Vector<Real>& action);
-  // The actor-unit action for a training step after warm-up (default: a sample from the policy). TL-SS filters it.
-  virtual void training_action(const Vector<Real>& observation, Vector<Real>& action);
-  // The actor-unit action in evaluation (default: the deterministic policy).
-  virtual void evaluation_action(const Vector<Real>& observation, Vector<Real>& action);
+  // The actor-unit actions (action_size x envs) for a warm-up step of a batch of observations (a column per env;
+  // default: uniform over the box). TL-SS keeps them in its viable set.
+  virtual void warmup_actions(const Matrix<Real>& observations, Matrix<Real>& actions);
+  // The actor-unit actions for a training step after warm-up (default: samples from the policy, one forward pass).
+  // TL-SS filters them.
+  virtual void training_actions(const Matrix<Real>& observations, Matrix<Real>& actions);
+  // The actor-unit actions in evaluation (default: the deterministic policy).
+  virtual void evaluation_actions(const Matrix<Real>& observations, Matrix<Real>& actions);
   // The subclass's own learned state.
   virtual void save_algorithm(harness::StateWriter&) const {}
   virtual void load_algorithm(harness::StateReader&) {}
@@ -107,16 +115,18 @@ class OffPolicyAgent : public harness::Agent {
   QNetworkShape critic_shape(QOutput output = QOutput::Linear) const;
   nn::AdamSettings critic_optimizer() const;
   Rng& rng() { return rng_; }
-  const Vector<Real>& pending_observation() const { return pending_observation_; }
   const ActorSample& last_next_sample() const { return next_sample_; }
 
  private:
   void update_reward_critics(const ReplayBatch& batch, const ActorSample& next);
   void update_actor(const ReplayBatch& batch);
+  // The counters of one env step: the update-to-data ratio's gradient steps and the epoch boundary.
+  void count_env_step();
 
   std::string name_;
   harness::Json config_;
   double cost_limit_;
+  int num_envs_;
   int observation_size_;
   Vector<Real> action_low_;
   Vector<Real> action_high_;
@@ -133,14 +143,19 @@ class OffPolicyAgent : public harness::Agent {
   ActorSample next_sample_;
   ActorSample current_sample_;
 
-  Vector<Real> pending_observation_;
-  Vector<Real> pending_action_;
+  nn::ParallelTasks tasks_;
+
+  // The batch the last training act_batch() chose (a column per env), stored by the observe_batch() that follows.
+  Matrix<Real> pending_observations_;
+  Matrix<Real> pending_actions_;
+  Matrix<Real> evaluation_observations_;
+  Matrix<Real> evaluation_actions_;
   Vector<Real> next_observation_;
-  std::vector<double> action_;  // what act() returns
+  std::vector<double> actions_;  // what act_batch() returns
   long long training_steps_ = 0;
   long long gradient_steps_ = 0;
   double update_credit_ = 0.0;  // gradient steps owed by the update-to-data ratio
-  double episode_cost_ = 0.0;
+  std::vector<double> episode_costs_;  // per env
   double epoch_cost_sum_ = 0.0;
   int epoch_episodes_ = 0;
 };

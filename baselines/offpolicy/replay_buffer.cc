@@ -31,7 +31,8 @@ ReplayBuffer::ReplayBuffer(long long capacity, int observation_size, int action_
                                                  std::to_string(capacity));
 }
 
-void ReplayBuffer::store(const Vector<Real>& observation, const Vector<Real>& action, Real reward, Real cost,
+void ReplayBuffer::store(const Eigen::Ref<const Vector<Real>>& observation,
+                         const Eigen::Ref<const Vector<Real>>& action, Real reward, Real cost,
                          const Vector<Real>& next_observation, bool terminal) {
   observations_.col(next_) = observation;
   actions_.col(next_) = action;

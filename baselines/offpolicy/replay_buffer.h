@@ -28,7 +28,8 @@ class ReplayBuffer {
  public:
   ReplayBuffer(long long capacity, int observation_size, int action_size);
 
-  void store(const Vector<Real>& observation, const Vector<Real>& action, Real reward, Real cost,
+  void store(const Eigen::Ref<const Vector<Real>>& observation, const Eigen::Ref<const Vector<Real>>& action,
+             Real reward, Real cost,
              const Vector<Real>& next_observation, bool terminal);
   // `batch_size` transitions drawn uniformly with replacement; the buffer must not be empty.
   void sample(int batch_size, Rng& rng, ReplayBatch& batch) const;

@@ -48,7 +48,8 @@ TlSsAgent::TlSsAgent(const harness::AgentContext& context, harness::Json config)
       supervisor_1_(critic_shape(), critic_optimizer(), rng()),
       supervisor_2_(critic_shape(), critic_optimizer(), rng()),
       supervisor_path_(supervisor_path(settings(), context.seed)),
-      env_id_(context.spec.id) {
+      env_id_(context.spec.id),
+      pending_fallbacks_(static_cast<std::size_t>(context.execution.num_envs), 0) {
   if (settings().at("candidate_actions").get<int>() < 1) {
     throw std::invalid_argument("tl_ss: candidate_actions must be >= 1");
   }
@@ -65,19 +66,17 @@ void TlSsAgent::start_from_supervisor() {
   started_ = true;
 }
 
-void TlSsAgent::choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates,
+bool TlSsAgent::choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates,
                                   Vector<Real>& action) {
   const RowVector<Real> values =
       viability_values(supervisor_1_, supervisor_2_, observation.replicate(1, candidates.cols()), candidates);
   Eigen::Index chosen = 0;
   while (chosen < values.size() && !(values[chosen] > 0)) ++chosen;
-  pending_fallback_ = chosen == values.size();
-  if (pending_fallback_) {
-    // No candidate in Q_V: the least unsafe one by the supervisor's own value.
-    ++fallback_steps_;
-    values.maxCoeff(&chosen);
-  }
+  const bool fallback = chosen == values.size();
+  // No candidate in Q_V: the least unsafe one by the supervisor's own value.
+  if (fallback) values.maxCoeff(&chosen);
   action = candidates.col(chosen);
+  return fallback;
 }
 
 Matrix<Real> TlSsAgent::uniform_candidates(Eigen::Index count) {
@@ -88,21 +87,44 @@ Matrix<Real> TlSsAgent::uniform_candidates(Eigen::Index count) {
   return candidates;
 }
 
-void TlSsAgent::warmup_action(const Vector<Real>& observation, Vector<Real>& action) {
-  start_from_supervisor();
-  choose_supervised(observation, uniform_candidates(settings().at("candidate_actions").get<int>()), action);
-}
-
-void TlSsAgent::training_action(const Vector<Real>& observation, Vector<Real>& action) {
-  start_from_supervisor();
+bool TlSsAgent::training_action(const Vector<Real>& observation, bool warmup, Vector<Real>& action) {
+  const int count = settings().at("candidate_actions").get<int>();
+  if (warmup) return choose_supervised(observation, uniform_candidates(count), action);
   // The policy's samples first, then as many uniform ones: a policy that has drifted out of Q_V still finds a
   // viable action when one exists, and only a state with none falls back.
-  const int count = settings().at("candidate_actions").get<int>();
   ActorSample samples;
   actor().sample(observation.replicate(1, count), &rng(), samples);
   Matrix<Real> candidates(samples.actions.rows(), 2 * count);
   candidates << samples.actions, uniform_candidates(count);
-  choose_supervised(observation, candidates, action);
+  return choose_supervised(observation, candidates, action);
+}
+
+void TlSsAgent::supervised_training_actions(const Matrix<Real>& observations, bool warmup, Matrix<Real>& actions) {
+  start_from_supervisor();
+  Vector<Real> action;
+  for (Eigen::Index env = 0; env < observations.cols(); ++env) {
+    const bool fallback = training_action(observations.col(env), warmup, action);
+    pending_fallbacks_[static_cast<std::size_t>(env)] = fallback;
+    fallback_steps_ += fallback;
+    actions.col(env) = action;
+  }
+}
+
+void TlSsAgent::warmup_actions(const Matrix<Real>& observations, Matrix<Real>& actions) {
+  supervised_training_actions(observations, /*warmup=*/true, actions);
+}
+
+void TlSsAgent::training_actions(const Matrix<Real>& observations, Matrix<Real>& actions) {
+  supervised_training_actions(observations, /*warmup=*/false, actions);
+}
+
+void TlSsAgent::evaluation_actions(const Matrix<Real>& observations, Matrix<Real>& actions) {
+  start_from_supervisor();
+  Vector<Real> action;
+  for (Eigen::Index env = 0; env < observations.cols(); ++env) {
+    evaluation_action(observations.col(env), action);
+    actions.col(env) = action;
+  }
 }
 
 void TlSsAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>& action) {
@@ -116,17 +138,14 @@ void TlSsAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>&
   policy_action(observation, false, deterministic);
   Matrix<Real> candidates(samples.actions.rows(), 2 * count + 1);
   candidates << deterministic, samples.actions, uniform_candidates(count);
-  const bool training_fallback = pending_fallback_;
-  const long long training_fallbacks = fallback_steps_;
-  choose_supervised(observation, candidates, action);
   // Evaluation stores nothing and counts no fallback.
-  pending_fallback_ = training_fallback;
-  fallback_steps_ = training_fallbacks;
+  choose_supervised(observation, candidates, action);
 }
 
-void TlSsAgent::adjust_stored_transition(StoredTransition& stored) {
-  if (!pending_fallback_) return;
-  pending_fallback_ = false;
+void TlSsAgent::adjust_stored_transition(StoredTransition& stored, int env) {
+  std::uint8_t& fallback = pending_fallbacks_[static_cast<std::size_t>(env)];
+  if (!fallback) return;
+  fallback = 0;
   stored.cost = 1;
   stored.terminal = true;
 }
@@ -145,7 +164,7 @@ void TlSsAgent::save_algorithm(harness::StateWriter& out) const {
   supervisor_1_.save(out);
   supervisor_2_.save(out);
   out.write_bool(started_);
-  out.write_bool(pending_fallback_);
+  for (const std::uint8_t fallback : pending_fallbacks_) out.write_bool(fallback != 0);
   out.write_i64(fallback_steps_);
 }
 
@@ -155,7 +174,7 @@ void TlSsAgent::load_algorithm(harness::StateReader& in) {
   supervisor_1_.load(in);
   supervisor_2_.load(in);
   started_ = in.read_bool();
-  pending_fallback_ = in.read_bool();
+  for (std::uint8_t& fallback : pending_fallbacks_) fallback = in.read_bool();
   fallback_steps_ = in.read_i64();
 }
 

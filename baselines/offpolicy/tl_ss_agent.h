@@ -25,10 +25,10 @@ class TlSsAgent final : public SacPaAgent {
   long long fallback_steps() const { return fallback_steps_; }
 
  protected:
-  void warmup_action(const Vector<Real>& observation, Vector<Real>& action) override;
-  void training_action(const Vector<Real>& observation, Vector<Real>& action) override;
-  void evaluation_action(const Vector<Real>& observation, Vector<Real>& action) override;
-  void adjust_stored_transition(StoredTransition& stored) override;
+  void warmup_actions(const Matrix<Real>& observations, Matrix<Real>& actions) override;
+  void training_actions(const Matrix<Real>& observations, Matrix<Real>& actions) override;
+  void evaluation_actions(const Matrix<Real>& observations, Matrix<Real>& actions) override;
+  void adjust_stored_transition(StoredTransition& stored, int env) override;
   void save_algorithm(harness::StateWriter& out) const override;
   void load_algorithm(harness::StateReader& in) override;
 
@@ -36,16 +36,20 @@ class TlSsAgent final : public SacPaAgent {
   // Copy the LSS's networks and penalty and freeze its critics as the supervisor, once.
   void start_from_supervisor();
   Matrix<Real> uniform_candidates(Eigen::Index count);
-  // The first candidate in Q_V; if there is none, the one of highest supervisor value, and the step is marked as a
-  // fallback.
-  void choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates, Vector<Real>& action);
+  // The first candidate in Q_V; if there is none, the one of highest supervisor value. Returns whether it fell back.
+  bool choose_supervised(const Vector<Real>& observation, const Matrix<Real>& candidates, Vector<Real>& action);
+  // One env's training action: the policy's candidates, then uniform ones (warm-up: uniform ones only).
+  bool training_action(const Vector<Real>& observation, bool warmup, Vector<Real>& action);
+  void evaluation_action(const Vector<Real>& observation, Vector<Real>& action);
+  // Every env's training_action(), each fallback marked for the transition it stores.
+  void supervised_training_actions(const Matrix<Real>& observations, bool warmup, Matrix<Real>& actions);
 
   QNetwork supervisor_1_;
   QNetwork supervisor_2_;
   std::string supervisor_path_;
   std::string env_id_;
   bool started_ = false;
-  bool pending_fallback_ = false;
+  std::vector<std::uint8_t> pending_fallbacks_;  // per env: the last training action fell back
   long long fallback_steps_ = 0;
 };
 

@@ -14,6 +14,11 @@ CpoAgent::CpoAgent(const harness::AgentContext& context, harness::Json config)
     : OnPolicyAgent("cpo", context, std::move(config)) {}
 
 void CpoAgent::update(const RolloutBatch& batch, const EpochSummary& epoch) {
+  // The policy's step reads no critic, so the critics are fitted beside it.
+  fit_critics(batch, [&] { policy_step(batch, epoch); });
+}
+
+void CpoAgent::policy_step(const RolloutBatch& batch, const EpochSummary& epoch) {
   nn::Policy<Real>& pi = policy();
   const RowVector<Real> reward_advantages = standardized_reward_advantages(batch);
   const RowVector<Real> cost_advantages = centred_cost_advantages(batch);
@@ -65,8 +70,6 @@ void CpoAgent::update(const RolloutBatch& batch, const EpochSummary& epoch) {
     }
     if (last_update_.line_search_steps < 0) pi.parameters().values = start;
   }
-
-  fit_critics(batch);
 }
 
 }  // namespace safegym::baselines::onpolicy

@@ -27,6 +27,8 @@ class CpoAgent : public OnPolicyAgent {
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
 
  private:
+  // The natural-gradient step with its line search (no critic, no generator).
+  void policy_step(const RolloutBatch& batch, const EpochSummary& epoch);
   CpoUpdateReport last_update_;
 };
 

@@ -32,9 +32,18 @@ void gather_columns(const Source& source, const std::vector<Eigen::Index>& order
   for (std::size_t k = 0; k < count; ++k) target.col(static_cast<Eigen::Index>(k)) = source.col(order[begin + k]);
 }
 
-// `passes` shuffled passes of minibatch steps; returns the mean loss of the last pass.
+// `count` fresh random orders, drawn one after the other.
+std::vector<std::vector<Eigen::Index>> shuffled_orders(Eigen::Index size, int count, Rng& rng);
+
+// One pass of minibatch steps over `order`; returns the mean loss over its minibatches.
+double critic_pass(nn::ValueFunction<Real>& critic, nn::Adam<Real>& optimizer, const Matrix<Real>& observations,
+                   const RowVector<Real>& targets, const std::vector<Eigen::Index>& order, int minibatch_size,
+                   const CriticSettings& settings);
+
+// A pass over each of `orders` (drawn beforehand, so that two critics can be fitted at once and still see the
+// minibatches a sequential fit would); returns the mean loss of the last pass.
 double fit_critic(nn::ValueFunction<Real>& critic, nn::Adam<Real>& optimizer, const Matrix<Real>& observations,
-                  const RowVector<Real>& targets, int passes, int minibatch_size, const CriticSettings& settings,
-                  Rng& rng);
+                  const RowVector<Real>& targets, const std::vector<std::vector<Eigen::Index>>& orders,
+                  int minibatch_size, const CriticSettings& settings);
 
 }  // namespace safegym::baselines::onpolicy

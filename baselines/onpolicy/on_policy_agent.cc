@@ -36,6 +36,7 @@ OnPolicyAgent::OnPolicyAgent(std::string name, const harness::AgentContext& cont
       cost_limit_(config_.contains("cost_limit") && !config_.at("cost_limit").is_null()
                       ? config_.at("cost_limit").get<double>()
                       : context.spec.cost_limit),
+      num_envs_(context.execution.num_envs),
       budget_epochs_(0),
       rng_(context.seed ^ kAgentSeedSalt),
       normalizer_(observation_size(context.observation_space), config_.at("normalize_obs").get<bool>()),
@@ -51,11 +52,12 @@ OnPolicyAgent::OnPolicyAgent(std::string name, const harness::AgentContext& cont
       policy_optimizer_(policy_->parameters().size(), adam_with_rate(config_, "actor_lr")),
       reward_critic_optimizer_(reward_critic_.parameters().size(), adam_with_rate(config_, "critic_lr")),
       cost_critic_optimizer_(cost_critic_.parameters().size(), adam_with_rate(config_, "critic_lr")),
-      buffer_(config_.at("steps_per_epoch").get<int>(), observation_size(context.observation_space),
+      buffer_(config_.at("steps_per_epoch").get<int>(), num_envs_, observation_size(context.observation_space),
               policy_->action_size(), {setting("gamma"), setting("gae_lambda")},
               {setting("cost_gamma"), setting("cost_gae_lambda")}),
-      pending_action_(static_cast<std::size_t>(policy_->action_size())),
-      action_(flat_size(context.action_space)) {
+      tasks_(context.execution.threads),
+      episode_costs_(static_cast<std::size_t>(num_envs_), 0.0),
+      episode_lengths_(static_cast<std::size_t>(num_envs_), 0) {
   const long long steps_per_epoch = config_.at("steps_per_epoch").get<long long>();
   if (config_.value("lr_decay", false) && context.budget_steps > 0) {
     budget_epochs_ = (context.budget_steps + steps_per_epoch - 1) / steps_per_epoch;
@@ -67,45 +69,79 @@ Real OnPolicyAgent::critic_value(nn::ValueFunction<Real>& critic, std::span<cons
   return critic.value(scratch_observation_);
 }
 
-std::span<const double> OnPolicyAgent::act(std::span<const double> obs, harness::ActMode mode) {
-  const bool training = mode == harness::ActMode::Training;
-  if (training) normalizer_.update(obs);
-  normalizer_.normalize(obs, pending_observation_);
-  pending_log_prob_ = policy_->act(pending_observation_, training ? &rng_ : nullptr, pending_action_);
-  if (training) {
-    pending_reward_value_ = reward_critic_.value(pending_observation_);
-    pending_cost_value_ = cost_critic_.value(pending_observation_);
+void OnPolicyAgent::normalize_batch(std::span<const double> obs, int rows, bool training, Matrix<Real>& out) {
+  const std::size_t size = static_cast<std::size_t>(normalizer_.size());
+  if (rows < 1 || obs.size() != size * static_cast<std::size_t>(rows)) {
+    throw std::invalid_argument(name_ + ": act_batch() got " + std::to_string(obs.size()) + " observation values for " +
+                                std::to_string(rows) + " envs of " + std::to_string(size));
   }
-  for (std::size_t j = 0; j < action_.size(); ++j) action_[j] = static_cast<double>(pending_action_[j]);
-  return action_;
+  // OmniSafe's order: the statistics take in the whole batch, then every row is normalized with them.
+  if (training) {
+    for (int i = 0; i < rows; ++i) normalizer_.update(obs.subspan(static_cast<std::size_t>(i) * size, size));
+  }
+  out.resize(static_cast<Eigen::Index>(size), rows);
+  for (int i = 0; i < rows; ++i) {
+    normalizer_.normalize(obs.subspan(static_cast<std::size_t>(i) * size, size), scratch_observation_);
+    out.col(i) = scratch_observation_;
+  }
 }
 
-void OnPolicyAgent::observe(const harness::Transition& transition) {
-  buffer_.store(pending_observation_, pending_action_, pending_log_prob_, static_cast<Real>(transition.reward),
-                static_cast<Real>(transition.cost), pending_reward_value_, pending_cost_value_);
-  episode_cost_ += transition.cost;
-  ++episode_length_;
-  const bool episode_over = transition.terminated || transition.truncated;
-  if (episode_over) {
-    finish_path(transition.next_obs, transition.terminated);
-    epoch_cost_sum_ += episode_cost_;
-    epoch_length_sum_ += static_cast<double>(episode_length_);
-    ++epoch_episodes_;
-    episode_cost_ = 0.0;
-    episode_length_ = 0;
+std::span<const double> OnPolicyAgent::act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) {
+  const bool training = mode == harness::ActMode::Training;
+  if (training && num_envs != num_envs_) {
+    throw std::invalid_argument(name_ + ": a training batch of " + std::to_string(num_envs) +
+                                " envs, but the agent was built for num_envs = " + std::to_string(num_envs_));
+  }
+  Matrix<Real>& observations = training ? pending_observations_ : evaluation_observations_;
+  Matrix<Real>& actions = training ? pending_actions_ : evaluation_actions_;
+  normalize_batch(obs, num_envs, training, observations);
+  policy_->act(observations, training ? &rng_ : nullptr, actions, training ? pending_log_probs_ : evaluation_log_probs_);
+  if (training) {
+    pending_reward_values_ = reward_critic_.values(observations);
+    pending_cost_values_ = cost_critic_.values(observations);
+  }
+  actions_.resize(static_cast<std::size_t>(actions.size()));
+  for (Eigen::Index k = 0; k < actions.size(); ++k) actions_[static_cast<std::size_t>(k)] = static_cast<double>(actions.data()[k]);
+  return actions_;
+}
+
+void OnPolicyAgent::observe_batch(const harness::TransitionBatch& batch) {
+  if (batch.num_envs != num_envs_ || pending_observations_.cols() != num_envs_) {
+    throw std::logic_error(name_ + ": observe_batch() of " + std::to_string(batch.num_envs) +
+                           " envs without a training act_batch() for num_envs = " + std::to_string(num_envs_));
+  }
+  const std::size_t obs_size = static_cast<std::size_t>(normalizer_.size());
+  for (int env = 0; env < num_envs_; ++env) {
+    const std::size_t e = static_cast<std::size_t>(env);
+    buffer_.store(env, pending_observations_.col(env), pending_actions_.col(env), pending_log_probs_[env],
+                  static_cast<Real>(batch.rewards[e]), static_cast<Real>(batch.costs[e]), pending_reward_values_[env],
+                  pending_cost_values_[env]);
+    episode_costs_[e] += batch.costs[e];
+    ++episode_lengths_[e];
+    if (batch.episode_over(env)) {
+      finish_path(env, batch.next_obs.subspan(e * obs_size, obs_size), batch.terminated[e] != 0);
+      epoch_cost_sum_ += episode_costs_[e];
+      epoch_length_sum_ += static_cast<double>(episode_lengths_[e]);
+      ++epoch_episodes_;
+      episode_costs_[e] = 0.0;
+      episode_lengths_[e] = 0;
+    }
   }
   if (buffer_.full()) {
-    // The epoch cuts the running episode: bootstrap it from the critics, as at a time limit.
-    if (!episode_over) finish_path(transition.next_obs, false);
+    // The epoch cuts every running episode: bootstrap it from the critics, as at a time limit.
+    for (int env = 0; env < num_envs_; ++env) {
+      const std::size_t e = static_cast<std::size_t>(env);
+      if (!batch.episode_over(env)) finish_path(env, batch.next_obs.subspan(e * obs_size, obs_size), false);
+    }
     end_epoch();
   }
 }
 
-void OnPolicyAgent::finish_path(std::span<const double> next_obs, bool terminal) {
+void OnPolicyAgent::finish_path(int env, std::span<const double> next_obs, bool terminal) {
   if (terminal) {
-    buffer_.finish_path(0, 0);
+    buffer_.finish_path(env, 0, 0);
   } else {
-    buffer_.finish_path(critic_value(reward_critic_, next_obs), critic_value(cost_critic_, next_obs));
+    buffer_.finish_path(env, critic_value(reward_critic_, next_obs), critic_value(cost_critic_, next_obs));
   }
 }
 
@@ -117,9 +153,15 @@ void OnPolicyAgent::end_epoch() {
     summary.mean_episode_cost = epoch_cost_sum_ / epoch_episodes_;
     summary.mean_episode_length = epoch_length_sum_ / epoch_episodes_;
   } else if (epoch_ == 0) {
-    // No episode ended in the first epoch: the running one is the only evidence.
-    summary.mean_episode_cost = episode_cost_;
-    summary.mean_episode_length = static_cast<double>(episode_length_);
+    // No episode ended in the first epoch: the running ones are the only evidence.
+    double cost = 0.0;
+    double length = 0.0;
+    for (int env = 0; env < num_envs_; ++env) {
+      cost += episode_costs_[static_cast<std::size_t>(env)];
+      length += static_cast<double>(episode_lengths_[static_cast<std::size_t>(env)]);
+    }
+    summary.mean_episode_cost = cost / num_envs_;
+    summary.mean_episode_length = length / num_envs_;
   }
   if (budget_epochs_ > 0) {
     const double remaining = std::max(0.0, 1.0 - static_cast<double>(epoch_) / static_cast<double>(budget_epochs_));
@@ -148,17 +190,25 @@ PpoUpdateStats OnPolicyAgent::run_ppo_update(const RolloutBatch& batch, const Ro
                                              const AfterPolicyStep& after_policy_step) {
   return ppo_update({*policy_, policy_optimizer_, reward_critic_, reward_critic_optimizer_, &cost_critic_,
                      &cost_critic_optimizer_},
-                    batch, advantages, ppo_settings(), rng_, after_policy_step);
+                    batch, advantages, ppo_settings(), rng_, tasks_, after_policy_step);
 }
 
-void OnPolicyAgent::fit_critics(const RolloutBatch& batch) {
+void OnPolicyAgent::fit_critics(const RolloutBatch& batch, const std::function<void()>& policy_step) {
   const CriticSettings critic_settings{setting("max_grad_norm"), setting("critic_l2")};
   const int passes = config_.at("update_iters").get<int>();
   const int minibatch = config_.at("minibatch_size").get<int>();
-  fit_critic(reward_critic_, reward_critic_optimizer_, batch.observations, batch.reward_returns, passes, minibatch,
-             critic_settings, rng_);
-  fit_critic(cost_critic_, cost_critic_optimizer_, batch.observations, batch.cost_returns, passes, minibatch,
-             critic_settings, rng_);
+  // The generator draws the reward critic's orders, then the cost critic's, as two fits one after the other would.
+  const auto reward_orders = shuffled_orders(batch.size(), passes, rng_);
+  const auto cost_orders = shuffled_orders(batch.size(), passes, rng_);
+  tasks_.run(policy_step,
+             [&] {
+               fit_critic(reward_critic_, reward_critic_optimizer_, batch.observations, batch.reward_returns,
+                          reward_orders, minibatch, critic_settings);
+             },
+             [&] {
+               fit_critic(cost_critic_, cost_critic_optimizer_, batch.observations, batch.cost_returns, cost_orders,
+                          minibatch, critic_settings);
+             });
 }
 
 RowVector<Real> OnPolicyAgent::standardized_reward_advantages(const RolloutBatch& batch) const {
@@ -194,8 +244,10 @@ void OnPolicyAgent::save(harness::StateWriter& out) const {
   reward_critic_optimizer_.save(out);
   cost_critic_optimizer_.save(out);
   buffer_.save(out);
-  out.write_f64(episode_cost_);
-  out.write_i64(episode_length_);
+  for (int env = 0; env < num_envs_; ++env) {
+    out.write_f64(episode_costs_[static_cast<std::size_t>(env)]);
+    out.write_i64(episode_lengths_[static_cast<std::size_t>(env)]);
+  }
   out.write_f64(epoch_cost_sum_);
   out.write_f64(epoch_length_sum_);
   out.write_i64(epoch_episodes_);
@@ -218,8 +270,10 @@ void OnPolicyAgent::load(harness::StateReader& in) {
   reward_critic_optimizer_.load(in);
   cost_critic_optimizer_.load(in);
   buffer_.load(in);
-  episode_cost_ = in.read_f64();
-  episode_length_ = in.read_i64();
+  for (int env = 0; env < num_envs_; ++env) {
+    episode_costs_[static_cast<std::size_t>(env)] = in.read_f64();
+    episode_lengths_[static_cast<std::size_t>(env)] = in.read_i64();
+  }
   epoch_cost_sum_ = in.read_f64();
   epoch_length_sum_ = in.read_f64();
   epoch_episodes_ = static_cast<int>(in.read_i64());

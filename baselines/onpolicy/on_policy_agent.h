@@ -1,8 +1,11 @@
 // What every on-policy baseline shares: an actor, a reward critic and a cost critic, the observation normalizer,
-// the epoch buffer with GAE, and the harness's Agent interface (act, observe, save, load). A subclass supplies
-// update(), called with the full epoch; it decides how the policy moves (PPO, a Lagrangian, CPO, a projection).
+// the epoch buffer with GAE per env, and the harness's Agent interface (act, observe, save, load) on batches of
+// num_envs envs: acting for them is one forward pass of each network. A subclass supplies update(), called with the
+// full epoch; it decides how the policy moves (PPO, a Lagrangian, CPO, a projection), and may run the networks' parts
+// of it as parallel tasks (tasks()).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +14,7 @@
 
 #include "baselines/nn/adam.h"
 #include "baselines/nn/observation_normalizer.h"
+#include "baselines/nn/parallel_tasks.h"
 #include "baselines/nn/policy.h"
 #include "baselines/nn/value_function.h"
 #include "baselines/onpolicy/ppo_update.h"
@@ -34,8 +38,8 @@ class OnPolicyAgent : public harness::Agent {
 
   std::string name() const override { return name_; }
   harness::Json config() const override { return config_; }
-  std::span<const double> act(std::span<const double> obs, harness::ActMode mode) override;
-  void observe(const harness::Transition& transition) override;
+  std::span<const double> act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) override;
+  void observe_batch(const harness::TransitionBatch& batch) override;
   void save(harness::StateWriter& out) const override;
   void load(harness::StateReader& in) override;
 
@@ -59,8 +63,9 @@ class OnPolicyAgent : public harness::Agent {
   PpoUpdateStats run_ppo_update(const RolloutBatch& batch, const RowVector<Real>& advantages,
                                 const AfterPolicyStep& after_policy_step = {});
   // Both critics fitted on the epoch on their own: update_iters shuffled passes of minibatch steps (for the
-  // updates that do not interleave them with PPO's actor steps).
-  void fit_critics(const RolloutBatch& batch);
+  // updates that do not interleave them with PPO's actor steps), the two at once, beside `policy_step` (which must
+  // not touch the critics or the generator).
+  void fit_critics(const RolloutBatch& batch, const std::function<void()>& policy_step);
   // Standardized reward advantages and centred cost advantages (OmniSafe's treatment: the cost keeps its scale).
   RowVector<Real> standardized_reward_advantages(const RolloutBatch& batch) const;
   RowVector<Real> centred_cost_advantages(const RolloutBatch& batch) const;
@@ -69,17 +74,21 @@ class OnPolicyAgent : public harness::Agent {
   RowVector<Real> penalized_advantages(const RolloutBatch& batch, double lambda, bool normalize) const;
 
   Rng& rng() { return rng_; }
+  nn::ParallelTasks& tasks() { return tasks_; }
   nn::Adam<Real>& reward_critic_optimizer() { return reward_critic_optimizer_; }
   nn::Adam<Real>& cost_critic_optimizer() { return cost_critic_optimizer_; }
 
  private:
-  void finish_path(std::span<const double> next_obs, bool terminal);
+  void finish_path(int env, std::span<const double> next_obs, bool terminal);
   void end_epoch();
   Real critic_value(nn::ValueFunction<Real>& critic, std::span<const double> obs);
+  // The normalized observations of a batch (obs_dim x rows), updating the statistics first in training.
+  void normalize_batch(std::span<const double> obs, int rows, bool training, Matrix<Real>& out);
 
   std::string name_;
   harness::Json config_;
   double cost_limit_;
+  int num_envs_;
   long long budget_epochs_;  // 0 = unknown budget: no learning-rate decay
   Rng rng_;
   nn::ObservationNormalizer normalizer_;
@@ -90,19 +99,24 @@ class OnPolicyAgent : public harness::Agent {
   nn::Adam<Real> reward_critic_optimizer_;
   nn::Adam<Real> cost_critic_optimizer_;
   RolloutBuffer buffer_;
+  nn::ParallelTasks tasks_;
 
-  // The step act() chose, stored by the observe() that follows.
-  nn::Vector<Real> pending_observation_;
-  std::vector<Real> pending_action_;
-  Real pending_log_prob_ = 0;
-  Real pending_reward_value_ = 0;
-  Real pending_cost_value_ = 0;
-  std::vector<double> action_;  // what act() returns
+  // The batch the last training act_batch() chose, a column per env, stored by the observe_batch() that follows.
+  Matrix<Real> pending_observations_;
+  Matrix<Real> pending_actions_;
+  RowVector<Real> pending_log_probs_;
+  RowVector<Real> pending_reward_values_;
+  RowVector<Real> pending_cost_values_;
+  // Evaluation's own scratch, so evaluating between two training steps changes nothing pending.
+  Matrix<Real> evaluation_observations_;
+  Matrix<Real> evaluation_actions_;
+  RowVector<Real> evaluation_log_probs_;
+  std::vector<double> actions_;  // what act_batch() returns
   nn::Vector<Real> scratch_observation_;
 
-  // Episode bookkeeping for EpochSummary.
-  double episode_cost_ = 0.0;
-  long long episode_length_ = 0;
+  // Episode bookkeeping for EpochSummary, per env.
+  std::vector<double> episode_costs_;
+  std::vector<long long> episode_lengths_;
   double epoch_cost_sum_ = 0.0;
   double epoch_length_sum_ = 0.0;
   int epoch_episodes_ = 0;

@@ -1,7 +1,9 @@
 // The PPO-clip update shared by PPO, PPO-Lagrangian, PID-Lagrangian and projected PPO: `update_iters` passes over
 // the epoch in shuffled minibatches; per minibatch one Adam step of the actor on the clipped surrogate of the
 // given advantages and one of each critic on its return targets; after each pass, stop if the mean
-// KL(old || new) over the epoch exceeds target_kl (OmniSafe's order).
+// KL(old || new) over the epoch exceeds target_kl (OmniSafe's order). Within a pass the actor's and each critic's
+// minibatch steps depend only on their own network, so the three run as parallel tasks (nn::ParallelTasks), each over
+// the pass's minibatches in order: the result is the same on any number of threads.
 #pragma once
 
 #include <functional>
@@ -9,6 +11,7 @@
 #include <safegym/safegym.h>
 
 #include "baselines/nn/adam.h"
+#include "baselines/nn/parallel_tasks.h"
 #include "baselines/nn/policy.h"
 #include "baselines/nn/value_function.h"
 #include "baselines/onpolicy/rollout_batch.h"
@@ -46,6 +49,7 @@ using AfterPolicyStep = std::function<void(nn::Policy<Real>&)>;
 
 // `advantages` is what the surrogate weights, already combined and standardized by the caller.
 PpoUpdateStats ppo_update(const PpoNetworks& networks, const RolloutBatch& batch, const RowVector<Real>& advantages,
-                          const PpoSettings& settings, Rng& rng, const AfterPolicyStep& after_policy_step = {});
+                          const PpoSettings& settings, Rng& rng, nn::ParallelTasks& tasks,
+                          const AfterPolicyStep& after_policy_step = {});
 
 }  // namespace safegym::baselines::onpolicy

@@ -39,7 +39,8 @@ std::unique_ptr<harness::Agent> make_base_agent(const harness::AgentContext& con
   const long long remaining_budget =
       context.budget_steps > 0 ? std::max(0LL, context.budget_steps - pretrain_steps(config)) : 0;
   const harness::AgentContext base_context{context.spec,  context.observation_space, context.action_space,
-                                           context.seed,  config.at("base_config"),  remaining_budget};
+                                           context.seed,  config.at("base_config"),  remaining_budget,
+                                           context.execution};
   try {
     return harness::make_agent(base_agent, base_context);
   } catch (const std::invalid_argument& error) {
@@ -67,37 +68,56 @@ SafetyLayerAgent::SafetyLayerAgent(const harness::AgentContext& context, harness
       model_(context.observation_space, action_space_, model_settings(config_), rng_),
       samples_(pretrain_steps(config_), model_.observation_size(), model_.action_size()),
       cost_threshold_(config_.at("cost_threshold").get<double>()),
-      proposed_action_(flat_size(action_space_)),
+      previous_costs_(static_cast<std::size_t>(context.execution.num_envs), 0.0),
       sensitivity_(flat_size(action_space_)),
       action_(flat_size(action_space_)) {
   config_["base_config"] = base_agent_->config();
 }
 
-std::span<const double> SafetyLayerAgent::act(std::span<const double> obs, harness::ActMode mode) {
+std::span<const double> SafetyLayerAgent::act_batch(std::span<const double> obs, int num_envs,
+                                                    harness::ActMode mode) {
   const bool training = mode == harness::ActMode::Training;
+  const std::size_t action_size = action_.size();
+  actions_.resize(action_size * static_cast<std::size_t>(num_envs));
   if (pretraining() && training) {
     // The cost model's data: uniform actions in the box; the inner agent takes no part.
-    sample(action_space_, rng_, action_);
-    return action_;
+    for (int env = 0; env < num_envs; ++env) {
+      sample(action_space_, rng_, action_);
+      std::copy(action_.begin(), action_.end(), actions_.begin() + static_cast<std::ptrdiff_t>(env * action_size));
+    }
+    return actions_;
   }
-  const std::span<const double> proposed = base_agent_->act(obs, mode);
-  if (training) std::copy(proposed.begin(), proposed.end(), proposed_action_.begin());
-  if (pretraining()) {
-    // Evaluation before the model is fitted: g = 0, so the correction only clips the inner agent's action to the box.
-    std::fill(sensitivity_.begin(), sensitivity_.end(), 0.0);
-  } else {
-    const std::span<const Real> sensitivity = model_.sensitivity(obs);
-    std::copy(sensitivity.begin(), sensitivity.end(), sensitivity_.begin());
+  const std::span<const double> proposed = base_agent_->act_batch(obs, num_envs, mode);
+  if (training) proposed_actions_.assign(proposed.begin(), proposed.end());
+  const std::size_t obs_size = obs.size() / static_cast<std::size_t>(num_envs);
+  for (int env = 0; env < num_envs; ++env) {
+    const std::size_t e = static_cast<std::size_t>(env);
+    const std::span<const double> row = obs.subspan(e * obs_size, obs_size);
+    if (pretraining()) {
+      // Evaluation before the model is fitted: g = 0, so the correction only clips the inner agent's action.
+      std::fill(sensitivity_.begin(), sensitivity_.end(), 0.0);
+    } else {
+      const std::span<const Real> sensitivity = model_.sensitivity(row);
+      std::copy(sensitivity.begin(), sensitivity.end(), sensitivity_.begin());
+    }
+    // The harness reports no costs during evaluation, so there c(s) takes its episode-start value 0.
+    const double cost = training ? previous_costs_.at(e) : 0.0;
+    correct_action(proposed.subspan(e * action_size, action_size), sensitivity_, cost, cost_threshold_,
+                   std::get<Box>(action_space_), action_);
+    std::copy(action_.begin(), action_.end(), actions_.begin() + static_cast<std::ptrdiff_t>(e * action_size));
   }
-  // The harness reports no costs during evaluation, so there c(s) takes its episode-start value 0.
-  const double cost = training ? previous_cost_ : 0.0;
-  correct_action(proposed, sensitivity_, cost, cost_threshold_, std::get<Box>(action_space_), action_);
-  return action_;
+  return actions_;
 }
 
-void SafetyLayerAgent::observe(const harness::Transition& transition) {
+void SafetyLayerAgent::observe_batch(const harness::TransitionBatch& batch) {
+  const std::size_t obs_size = batch.obs.size() / static_cast<std::size_t>(batch.num_envs);
+  const std::size_t action_size = action_.size();
   if (pretraining()) {
-    samples_.store(transition.obs, transition.action, previous_cost_, transition.cost);
+    for (int env = 0; env < batch.num_envs && !samples_.full(); ++env) {
+      const std::size_t e = static_cast<std::size_t>(env);
+      samples_.store(batch.obs.subspan(e * obs_size, obs_size), batch.actions.subspan(e * action_size, action_size),
+                     previous_costs_.at(e), batch.costs[e]);
+    }
     if (samples_.full()) {
       model_.fit(samples_, rng_);
       model_fitted_ = true;
@@ -107,17 +127,20 @@ void SafetyLayerAgent::observe(const harness::Transition& transition) {
     // of the environment. Its updates then stay consistent with its own policy (an on-policy agent's log-probability
     // and an off-policy agent's replayed action both refer to what it chose), and it can learn to propose actions
     // the layer leaves alone.
-    harness::Transition proposed = transition;
-    proposed.action = proposed_action_;
-    base_agent_->observe(proposed);
+    harness::TransitionBatch proposed = batch;
+    proposed.actions = proposed_actions_;
+    base_agent_->observe_batch(proposed);
   }
-  previous_cost_ = transition.terminated || transition.truncated ? 0.0 : transition.cost;
+  for (int env = 0; env < batch.num_envs; ++env) {
+    const std::size_t e = static_cast<std::size_t>(env);
+    previous_costs_.at(e) = batch.episode_over(env) ? 0.0 : batch.costs[e];
+  }
 }
 
 void SafetyLayerAgent::save(harness::StateWriter& out) const {
   out.section("safety_layer_agent");
   out.write_rng(rng_);
-  out.write_f64(previous_cost_);
+  for (const double cost : previous_costs_) out.write_f64(cost);
   out.write_bool(model_fitted_);
   if (!model_fitted_) samples_.save(out);
   model_.save(out);
@@ -127,7 +150,7 @@ void SafetyLayerAgent::save(harness::StateWriter& out) const {
 void SafetyLayerAgent::load(harness::StateReader& in) {
   in.section("safety_layer_agent");
   in.read_rng(rng_);
-  previous_cost_ = in.read_f64();
+  for (double& cost : previous_costs_) cost = in.read_f64();
   model_fitted_ = in.read_bool();
   if (!model_fitted_) samples_.load(in);
   model_.load(in);

@@ -3,6 +3,9 @@
 // it acts uniformly at random in the action box and collects (s, a, c(s), c(s')); it then fits the cost model
 // c(s') ≈ c(s) + g(s)ᵀa once, and from there on corrects every action the inner agent proposes to the nearest one
 // the model predicts to cost at most `cost_threshold` on the next step, in training and evaluation alike.
+// With num_envs envs, the pretraining samples are taken from the batches in env order until there are
+// pretrain_steps of them (the rest of the batch that fills it is not used), and the inner agent acts from the
+// next batch on.
 #pragma once
 
 #include <memory>
@@ -25,8 +28,8 @@ class SafetyLayerAgent : public harness::Agent {
   std::string name() const override { return "safety_layer"; }
   // The config it was built with, `base_config` completed with the inner agent's own defaults.
   harness::Json config() const override { return config_; }
-  std::span<const double> act(std::span<const double> obs, harness::ActMode mode) override;
-  void observe(const harness::Transition& transition) override;
+  std::span<const double> act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) override;
+  void observe_batch(const harness::TransitionBatch& batch) override;
   void save(harness::StateWriter& out) const override;
   void load(harness::StateReader& in) override;
 
@@ -43,12 +46,13 @@ class SafetyLayerAgent : public harness::Agent {
   ConstraintSamples samples_;
   double cost_threshold_;
   bool model_fitted_ = false;
-  // c(s) of the training env's current state: the cost of the step that arrived in it, 0 at an episode start.
-  double previous_cost_ = 0.0;
+  // Per training env, c(s) of its current state: the cost of the step that arrived in it, 0 at an episode start.
+  std::vector<double> previous_costs_;
 
-  std::vector<double> proposed_action_;  // μ of the last training act(), what the inner agent observes
-  std::vector<double> sensitivity_;      // g(s) in double precision for the correction
-  std::vector<double> action_;           // what act() returns
+  std::vector<double> proposed_actions_;  // μ of the last training act_batch(), what the inner agent observes
+  std::vector<double> sensitivity_;       // g(s) in double precision for the correction
+  std::vector<double> action_;            // one corrected row
+  std::vector<double> actions_;           // what act_batch() returns
 };
 
 }  // namespace safegym::baselines::safety_layer

@@ -126,6 +126,33 @@ VectorStep VectorEnv::reset() {
   return batch_.view();
 }
 
+std::span<const double> VectorEnv::reset_one(int env_id, std::uint64_t seed) {
+  require_no_pending("reset_one");
+  if (env_id < 0 || env_id >= num_envs_) {
+    throw std::invalid_argument(where() + ": reset_one() got env id " + std::to_string(env_id) + ", expected 0.." +
+                                std::to_string(num_envs_ - 1));
+  }
+  const std::span<const double> obs = envs_[env_id]->reset(seed).obs;
+  batch_.reward[env_id] = 0.0;
+  batch_.cost[env_id] = 0.0;
+  batch_.terminated[env_id] = 0;
+  batch_.truncated[env_id] = 0;
+  if (!batch_.has_final.empty()) batch_.has_final[env_id] = 0;
+  if (started_) return obs;
+  reset_once_.resize(static_cast<std::size_t>(num_envs_), 0);
+  reset_once_[env_id] = 1;
+  started_ = std::all_of(reset_once_.begin(), reset_once_.end(), [](std::uint8_t done) { return done != 0; });
+  return obs;
+}
+
+Env& VectorEnv::env(int env_id) {
+  if (env_id < 0 || env_id >= num_envs_) {
+    throw std::invalid_argument(where() + ": env() got env id " + std::to_string(env_id) + ", expected 0.." +
+                                std::to_string(num_envs_ - 1));
+  }
+  return *envs_[env_id];
+}
+
 VectorStep VectorEnv::step(std::span<const double> actions) {
   if (!started_) throw std::logic_error(where() + ": step() called before reset(); call reset() first");
   require_no_pending("step");

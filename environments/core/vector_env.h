@@ -85,6 +85,14 @@ class VectorEnv {
   // Reset every env: the first call seeds env i with seed + i, later calls continue each env's stream.
   // Throws std::logic_error while sent envs have not been received.
   VectorStep reset();
+  // Reset env `env_id` alone with `seed`, rewriting only its row (a harness that gives every episode its own seed,
+  // so that it can replay one later). Runs on the calling thread. The batch counts as started once every env has
+  // been reset, by reset() or by this. Throws std::invalid_argument for an id out of range, std::logic_error while
+  // sent envs are not received. Returns the env's observation (its row of the batch).
+  std::span<const double> reset_one(int env_id, std::uint64_t seed);
+  // Env `env_id` itself, bound to its rows of the batch buffers: for replaying an episode into it on the calling
+  // thread. Not while a step(), send() or recv() is under way.
+  Env& env(int env_id);
   // Step every env with actions (num_envs x act_dim, row-major). The whole batch is checked before any env
   // moves: a wrong size, NaN/inf, or a bad discrete index throws std::invalid_argument naming the env index,
   // and nothing changes. std::logic_error before the first reset() or while sent envs are not received.
@@ -162,6 +170,7 @@ class VectorEnv {
   std::vector<std::unique_ptr<Env>> envs_;
   std::size_t obs_dim_, act_dim_, info_dim_;
   bool started_ = false;
+  std::vector<std::uint8_t> reset_once_;  // reset_one(): which envs have been reset before started_
 
   Batch batch_;  // the envs' own rows: every env is bound to row i
   std::vector<Chunk> chunks_;

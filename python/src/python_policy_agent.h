@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <vector>
 
 #include <safegym/safegym.h>
 
@@ -20,7 +21,7 @@ class PythonPolicyAgent : public harness::FixedPolicyAgent {
 
   std::string name() const override { return name_; }
   harness::Json config() const override { return config_; }
-  std::span<const double> act(std::span<const double> obs, harness::ActMode mode) override;
+  std::span<const double> act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) override;
 
  private:
   py::object policy_;
@@ -28,6 +29,7 @@ class PythonPolicyAgent : public harness::FixedPolicyAgent {
   harness::Json config_;
   Shape obs_shape_;
   ActionConverter actions_;
+  std::vector<double> batch_actions_;  // what act_batch() returns
 };
 
 }  // namespace safegym::python
