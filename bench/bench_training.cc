@@ -1,9 +1,11 @@
-// Training throughput through the harness, as `safegym train --num-envs N --threads T` runs it: PPO-Lagrangian
-// with OmniSafe's defaults (baselines/configs/ppo_lag.yaml: 20000-step epochs, 40 passes of 64-sample minibatches,
-// 64x64 networks) on SafetyPointGoal1-v0, in env steps per wall-clock second, against the raw throughput of the same
-// envs in a VectorEnv stepping fixed actions (no agent) measured in the same run. Each training benchmark reports
-// the share of its time in env stepping, acting, observing (storing and every update) and evaluating, and its ratio
-// to the raw 2-thread figure is computed by bench/training_table.py from the JSON output.
+// Training throughput through the harness, as `safegym train --num-envs N --threads T` runs it, on
+// SafetyPointGoal1-v0, in env steps per wall-clock second, against the raw throughput of the same envs in a
+// VectorEnv stepping fixed actions (no agent) measured in the same run. One agent per family: PPO-Lagrangian and CPO
+// with OmniSafe's defaults (baselines/configs/: 20000-step epochs; PPO 40 passes of 64-sample minibatches; 64x64
+// networks), and SAC-Lagrangian with its defaults (256x256, batch 256, one gradient step per env step) but a warm-up
+// of 1000 steps so that 4000 of its 5000 steps update. Each training benchmark reports the share of its time in env
+// stepping, acting, observing (storing and every update) and evaluating; bench/training_table.py prints the table
+// with each run's ratio to the raw 2-thread figure.
 //
 //   build/bench/bench_training --benchmark_out=training.json --benchmark_out_format=json
 //   bench/training_table.py training.json
@@ -23,8 +25,9 @@
 namespace {
 
 const std::string kEnv = "SafetyPointGoal1-v0";
-// Two epochs of 20000 steps, so every measurement includes two full updates.
-constexpr long long kTrainingSteps = 40000;
+// On-policy: two epochs of 20000 steps, so every measurement includes two full updates.
+constexpr long long kOnPolicySteps = 40000;
+constexpr long long kOffPolicySteps = 5000;
 constexpr int kRawSteps = 2000;  // vector steps per raw iteration
 
 // Raw: the envs alone, zero actions, next-step autoreset; what training can at best reach with this VectorEnv.
@@ -42,24 +45,24 @@ void bench_raw_vector(benchmark::State& state) {
       static_cast<double>(state.iterations()) * kRawSteps * num_envs, benchmark::Counter::kIsRate);
 }
 
-void bench_ppo_lag_training(benchmark::State& state) {
+void bench_training(benchmark::State& state, const std::string& algorithm, long long steps,
+                    const safegym::harness::Json& config) {
   safegym::baselines::register_baseline_agents();
   const int num_envs = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   const auto env = safegym::make(kEnv);
   // One evaluation episode at the start and at the end, as short as the protocol allows.
-  const safegym::harness::Protocol protocol{kTrainingSteps, kTrainingSteps, 1, env->spec().cost_limit, num_envs};
+  const safegym::harness::Protocol protocol{steps, steps, 1, env->spec().cost_limit, num_envs};
   safegym::harness::SessionTiming timing;
   for (auto _ : state) {
-    const auto agent = safegym::harness::make_agent("ppo_lag", *env, 0, safegym::harness::Json::object(),
-                                                    kTrainingSteps, std::nullopt,
+    const auto agent = safegym::harness::make_agent(algorithm, *env, 0, config, steps, std::nullopt,
                                                     safegym::harness::Execution{num_envs, threads});
     safegym::harness::TrainingSession session(*agent, kEnv, 0, protocol, threads);
-    session.run_until(kTrainingSteps);
+    session.run_until(steps);
     timing = session.timing();
   }
-  state.counters["env_steps/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * kTrainingSteps), benchmark::Counter::kIsRate);
+  state.counters["env_steps/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * steps), benchmark::Counter::kIsRate);
   const double total = timing.env + timing.acting + timing.observing + timing.evaluating;
   state.counters["env_share"] = timing.env / total;
   state.counters["act_share"] = timing.acting / total;
@@ -74,13 +77,29 @@ BENCHMARK(bench_raw_vector)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
-BENCHMARK(bench_ppo_lag_training)
+BENCHMARK_CAPTURE(bench_training, ppo_lag, std::string("ppo_lag"), kOnPolicySteps, safegym::harness::Json::object())
     ->ArgNames({"num_envs", "threads"})
     ->Args({1, 1})
     ->Args({1, 2})
     ->Args({8, 1})
     ->Args({8, 2})
     ->Args({16, 1})
+    ->Args({16, 2})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK_CAPTURE(bench_training, cpo, std::string("cpo"), kOnPolicySteps, safegym::harness::Json::object())
+    ->ArgNames({"num_envs", "threads"})
+    ->Args({1, 1})
+    ->Args({16, 2})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK_CAPTURE(bench_training, sac_lag, std::string("sac_lag"), kOffPolicySteps,
+                  safegym::harness::Json{{"start_steps", 1000}, {"update_after", 1000}})
+    ->ArgNames({"num_envs", "threads"})
+    ->Args({1, 1})
+    ->Args({1, 2})
     ->Args({16, 2})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()

@@ -29,7 +29,12 @@ def train(record, safegym, num_envs, threads, out):
     command = [safegym, "train", record["agent"]["name"], record["env"]["full_id"], "--seed", str(record["seed"]),
                "--steps", str(protocol["steps"]), "--eval-every", str(protocol["eval_every"]),
                "--eval-episodes", str(protocol["eval_episodes"]), "--cost-limit", repr(protocol["cost_limit"]),
-               "--num-envs", str(num_envs), "--threads", str(threads), "--config", str(config), "--out", str(out)]
+               "--config", str(config), "--out", str(out)]
+    # Only when asked for: a program built before these flags existed is the reference of a comparison.
+    if num_envs is not None:
+        command += ["--num-envs", str(num_envs)]
+    if threads is not None:
+        command += ["--threads", str(threads)]
     result = subprocess.run(command, capture_output=True, text=True)
     if result.returncode != 0:
         return None, "train failed: " + (result.stderr.strip().splitlines() or ["?"])[-1]
@@ -43,7 +48,7 @@ def rerun(record_path, safegym, reference_safegym, num_envs, threads, scratch):
     if again is None:
         return record_path, False, error
     if reference_safegym:
-        record, error = train(record, reference_safegym, 1, 1, out.with_name(out.name + "_reference"))
+        record, error = train(record, reference_safegym, None, None, out.with_name(out.name + "_reference"))
         if record is None:
             return record_path, False, "reference " + error
     differing = [key for key in COMPARED if again[key] != record[key]]
@@ -55,8 +60,8 @@ def main():
     parser.add_argument("folders", nargs="+", type=pathlib.Path)
     parser.add_argument("--safegym", default=str(ROOT / "build" / "apps" / "safegym"))
     parser.add_argument("--reference-safegym", help="compare with what this program trains, not the committed record")
-    parser.add_argument("--num-envs", type=int, default=1)
-    parser.add_argument("--threads", type=int, default=1)
+    parser.add_argument("--num-envs", type=int)
+    parser.add_argument("--threads", type=int)
     parser.add_argument("--jobs", type=int, default=2)
     args = parser.parse_args()
     records = sorted(path for folder in args.folders for path in folder.rglob("record.json"))

@@ -178,3 +178,29 @@ TEST_CASE("train, evaluate and score report bad input as one-line errors") {
   const auto missing = run_safegym("evaluate", scratch);
   CHECK(missing.exit_code == 2);
 }
+
+TEST_CASE("train --num-envs records the batch size, gives one record on any --threads, and resume keeps to it") {
+  ScratchDir scratch;
+  const std::string run = "train ppo_lag SafetyCartPole-v0 --steps 1200 --eval-every 400 --eval-episodes 2 "
+                          "--set steps_per_epoch=400 --set update_iters=3";
+  const std::string train = run + " --num-envs 4";
+  const std::string one = scratch.file("one");
+  const std::string two = scratch.file("two");
+  REQUIRE(run_safegym(train + " --threads 1 --out '" + one + "'", scratch).exit_code == 0);
+  const auto result = run_safegym(train + " --threads 2 --out '" + two + "'", scratch);
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.out, Catch::Contains("(4 envs)"));
+  CHECK(comparable_record(one + "/record.json") == comparable_record(two + "/record.json"));
+  CHECK(json::parse(read_text(one + "/record.json"))["protocol"]["num_envs"] == 4);
+
+  // The checkpoint is of a 4-env run: resuming it with another --num-envs is refused, naming both.
+  const auto other = run_safegym(run + " --resume --num-envs 2 --out '" + one + "'", scratch);
+  CHECK(other.exit_code == 2);
+  CHECK_THAT(other.err, Catch::Contains("--num-envs 4, not 2"));
+  // Steps that are not a multiple of the batch: a runtime error naming both.
+  const auto uneven = run_safegym("train random SafetyCartPole-v0 --steps 1001 --eval-every 500 --num-envs 4 --out '" +
+                                      scratch.file("uneven") + "'",
+                                  scratch);
+  CHECK(uneven.exit_code != 0);
+  CHECK_THAT(uneven.err, Catch::Contains("multiples of num_envs (4)"));
+}
