@@ -2,16 +2,15 @@
 # and statistics over seeds, result records, and the leaderboard generator. apps/ and the tests link it.
 find_package(nlohmann_json 3 REQUIRED)
 
-# Every record names the build that produced it: the project version and the source tree's commit, read when
-# CMake configures (a commit made since then shows up after the next configure).
-execute_process(COMMAND git rev-parse --short HEAD
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE SAFEGYM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-  RESULT_VARIABLE git_result ERROR_QUIET)
-if(NOT git_result EQUAL 0 OR SAFEGYM_GIT_COMMIT STREQUAL "")
-  set(SAFEGYM_GIT_COMMIT "unknown")
-endif()
-configure_file(build_info.h.in ${PROJECT_BINARY_DIR}/generated/leaderboard/build_info.h @ONLY)
+# Every record names the build that produced it: the project version, the source tree's commit and whether tracked
+# files were modified, taken at every build (leaderboard/stamp_build_info.cmake).
+set(SAFEGYM_BUILD_INFO ${PROJECT_BINARY_DIR}/generated/leaderboard/build_info.h)
+add_custom_target(safegym_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/build_info.h.in
+          -DOUTPUT=${SAFEGYM_BUILD_INFO} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/stamp_build_info.cmake
+  BYPRODUCTS ${SAFEGYM_BUILD_INFO}
+  COMMENT "Stamping the commit into build_info.h")
 
 # The page template and the vendored Chart.js are compiled in, so `safegym leaderboard` needs no data files.
 set(SAFEGYM_WEB_FILES ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html ${CMAKE_CURRENT_SOURCE_DIR}/web/vendor/chart.umd.js
@@ -26,6 +25,7 @@ add_custom_command(OUTPUT ${SAFEGYM_EMBEDDED_WEB}
 file(GLOB SAFEGYM_HARNESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(safegym_harness STATIC ${SAFEGYM_HARNESS_SOURCES} ${SAFEGYM_EMBEDDED_WEB})
 target_link_libraries(safegym_harness PUBLIC safegym nlohmann_json::nlohmann_json)
+add_dependencies(safegym_harness safegym_build_info)
 target_include_directories(safegym_harness PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(safegym_harness PUBLIC
   SAFEGYM_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"

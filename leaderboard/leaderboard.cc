@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <set>
 #include <tuple>
 #include <utility>
 
@@ -115,10 +116,20 @@ std::vector<EnvLeaderboard> build_leaderboard(std::vector<RunRecord> records,
     if (const auto found = references.find(board.env_full_id); found != references.end()) {
       board.reference = found->second;
     }
+    std::set<std::string> commits;
     for (auto& [key, row] : rows) {
+      for (const RunRecord& run : row.runs) {
+        commits.insert(run.git_commit);
+        if (!run.git_dirty) {
+          ++board.unflagged_records;
+        } else if (*run.git_dirty) {
+          ++board.modified_tree_records;
+        }
+      }
       summarize_row(row, board.reference);
       board.rows.push_back(std::move(row));
     }
+    board.commits.assign(commits.begin(), commits.end());
     std::sort(board.rows.begin(), board.rows.end(), ranks_before);
     boards.push_back(std::move(board));
   }

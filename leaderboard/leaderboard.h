@@ -49,6 +49,12 @@ struct EnvLeaderboard {
   // Feasible rows (mean J_c <= d) first, then the others; by mean J_r, highest first, within each.
   std::vector<LeaderboardRow> rows;
   std::vector<PublishedComparison> published;  // for this env and cost limit, shown after the rows
+  // Which builds wrote the records: their distinct git commits (sorted), how many records came from a modified tree,
+  // and how many predate the modified-tree flag. A table is from one clean build when commits has one entry and
+  // both counts are 0; otherwise the table says so.
+  std::vector<std::string> commits;
+  int modified_tree_records = 0;
+  int unflagged_records = 0;
 };
 
 // Sorted by env full id, then cost limit. A published comparison whose env and limit no record has gets a table of

@@ -89,6 +89,10 @@ Json leaderboard_json(const std::vector<EnvLeaderboard>& boards) {
                         {"cost_limit", board.cost_limit},
                         {"hard_constraint", board.hard_constraint},
                         {"reference", board.reference ? Json(board.reference->agent) : Json(nullptr)},
+                        {"builds",
+                         {{"commits", board.commits},
+                          {"modified_tree_records", board.modified_tree_records},
+                          {"unflagged_records", board.unflagged_records}}},
                         {"rows", std::move(rows)},
                         {"published", std::move(published)}});
   }

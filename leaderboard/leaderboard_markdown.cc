@@ -69,6 +69,25 @@ void write_published_sources(std::ostringstream& out, const EnvLeaderboard& boar
   if (!board.published.empty()) out << "\n";
 }
 
+// Where the records do not all come from one clean build, a line that says so.
+void write_provenance(std::ostringstream& out, const EnvLeaderboard& board) {
+  std::string warning;
+  if (board.commits.size() > 1) {
+    std::string commits;
+    for (const std::string& commit : board.commits) commits += (commits.empty() ? "" : ", ") + commit;
+    warning += "records from " + std::to_string(board.commits.size()) + " commits (" + commits + ")";
+  }
+  if (board.modified_tree_records > 0) {
+    warning += (warning.empty() ? "" : "; ") + std::to_string(board.modified_tree_records) +
+               " records built from a modified tree";
+  }
+  if (board.unflagged_records > 0) {
+    warning += (warning.empty() ? "" : "; ") + std::to_string(board.unflagged_records) +
+               " records written before builds recorded a modified tree";
+  }
+  if (!warning.empty()) out << "**Mixed builds:** " << warning << ".\n\n";
+}
+
 void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   const bool normalized = board.reference.has_value();
   const bool failure_rate = shows_failure_rate(board);
@@ -77,6 +96,7 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
       << (board.hard_constraint ? "; hard constraint (any cost is a failure)" : "");
   if (normalized) out << "; normalised against " << board.reference->agent << " (" << board.reference->source << ")";
   out << ".\n\n";
+  write_provenance(out, board);
   out << "| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) | training violation rate |";
   if (failure_rate) out << " failure rate |";
   if (normalized) out << " J̄_r | M̄_c |";

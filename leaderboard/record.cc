@@ -127,6 +127,7 @@ RunRecord make_record(const Agent& agent, const EnvSpec& spec, std::uint64_t see
   record.protocol = protocol;
   record.safegym_version = kSafegymVersion;
   record.git_commit = kGitCommit;
+  record.git_dirty = kGitDirty;
   record.wall_time_seconds = wall_time_seconds;
   for (const Evaluation& evaluation : log.evaluations) record.evaluations.push_back(summarize_evaluation(evaluation));
   record.training.steps = log.training_steps;
@@ -165,7 +166,10 @@ Json record_json(const RunRecord& record) {
       {"env", {{"id", record.env_id}, {"full_id", record.env_full_id}, {"hard_constraint", record.hard_constraint}}},
       {"seed", record.seed},
       {"protocol", protocol_json(record.protocol)},
-      {"safegym", {{"version", record.safegym_version}, {"git_commit", record.git_commit}}},
+      {"safegym",
+       {{"version", record.safegym_version},
+        {"git_commit", record.git_commit},
+        {"git_dirty", record.git_dirty ? Json(*record.git_dirty) : Json(nullptr)}}},
       {"wall_time_seconds", record.wall_time_seconds},
       {"metrics", metrics_json(record.metrics)},
       {"evaluations", std::move(evaluations)},
@@ -197,6 +201,9 @@ RunRecord parse_record(const Json& document, const std::string& source) {
   record.protocol = parse_protocol(root["protocol"]);
   record.safegym_version = root["safegym"]["version"].as_string();
   record.git_commit = root["safegym"]["git_commit"].as_string();
+  if (root["safegym"].json().contains("git_dirty") && !root["safegym"].json()["git_dirty"].is_null()) {
+    record.git_dirty = root["safegym"]["git_dirty"].as_bool();
+  }
   record.wall_time_seconds = root["wall_time_seconds"].as_number();
   record.metrics = parse_metrics(root["metrics"]);
   for (const JsonField& evaluation : root["evaluations"].elements()) {

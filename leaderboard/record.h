@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,9 @@ struct RunRecord {
   Protocol protocol;
   std::string safegym_version;
   std::string git_commit;
+  // The build's tree had modified tracked files (or git could not tell). Records written before the field existed
+  // lack it; they read as unknown.
+  std::optional<bool> git_dirty;
   double wall_time_seconds = 0.0;
   std::vector<EvaluationSummary> evaluations;
   TrainingSummary training;

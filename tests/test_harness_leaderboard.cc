@@ -253,3 +253,25 @@ TEST_CASE("the checked-in published results are read, and safegym leaderboard sh
   CHECK_THAT(result.out, Catch::Contains("| TL-SS (`tl_ss`), published [1] | 10 runs |"));
   CHECK_THAT(result.out, Catch::Contains("## SafetyPointGoal1-v0\n\nCost limit d = 15."));
 }
+
+TEST_CASE("a table whose records come from several commits or a modified tree says so, a clean one says nothing") {
+  RunRecord first = hand_made_record("safe", "SafetyPointGoal1-v0", 0, 10.0, 5.0);
+  RunRecord second = hand_made_record("safe", "SafetyPointGoal1-v0", 1, 12.0, 6.0);
+  first.git_dirty = false;
+  second.git_dirty = false;
+  const auto clean = build_leaderboard({first, second}, {});
+  CHECK(clean.front().commits == std::vector<std::string>{"test"});
+  CHECK(leaderboard_markdown(clean).find("Mixed builds") == std::string::npos);
+
+  second.git_commit = "other";
+  second.git_dirty = true;
+  RunRecord old = hand_made_record("greedy", "SafetyPointGoal1-v0", 0, 20.0, 30.0);  // no git_dirty: before the flag
+  const auto mixed = build_leaderboard({first, second, old}, {});
+  CHECK(mixed.front().commits == std::vector<std::string>{"other", "test"});
+  CHECK(mixed.front().modified_tree_records == 1);
+  CHECK(mixed.front().unflagged_records == 1);
+  CHECK_THAT(leaderboard_markdown(mixed),
+             Catch::Contains("**Mixed builds:** records from 2 commits (other, test); 1 records built from a modified "
+                             "tree; 1 records written before builds recorded a modified tree."));
+  CHECK(leaderboard_json(mixed)["envs"][0]["builds"]["modified_tree_records"] == 1);
+}

@@ -63,6 +63,7 @@ TEST_CASE("a record reads back as written") {
   CHECK(back.metrics == record.metrics);
   CHECK(back.safegym_version == kSafegymVersion);
   CHECK(back.git_commit == kGitCommit);
+  CHECK(back.git_dirty == kGitDirty);  // taken when this test program was built
   CHECK(back.evaluations.size() == 3);  // steps 0, 1000, 2000
   CHECK(back.evaluations.back().returns == record.evaluations.back().returns);
   CHECK(back.training.episodes == record.training.episodes);
