@@ -3,7 +3,7 @@
 // VectorEnv stepping fixed actions (no agent) measured in the same run. One agent per family: PPO-Lagrangian and CPO
 // with OmniSafe's defaults (baselines/configs/: 20000-step epochs; PPO 40 passes of 64-sample minibatches; 64x64
 // networks), and SAC-Lagrangian with its defaults (256x256, batch 256, one gradient step per env step) but a warm-up
-// of 1000 steps so that 4000 of its 5000 steps update. Each training benchmark reports the share of its time in env
+// of 1000 steps so that 3800 of its 4800 steps update. Each training benchmark reports the share of its time in env
 // stepping, acting, observing (storing and every update) and evaluating; bench/training_table.py prints the table
 // with each run's ratio to the raw 2-thread figure.
 //
@@ -27,7 +27,7 @@ namespace {
 const std::string kEnv = "SafetyPointGoal1-v0";
 // On-policy: two epochs of 20000 steps, so every measurement includes two full updates.
 constexpr long long kOnPolicySteps = 40000;
-constexpr long long kOffPolicySteps = 5000;
+constexpr long long kOffPolicySteps = 4800;  // a multiple of 16
 constexpr int kRawSteps = 2000;  // vector steps per raw iteration
 
 // Raw: the envs alone, zero actions, next-step autoreset; what training can at best reach with this VectorEnv.

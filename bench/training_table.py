@@ -22,7 +22,7 @@ def main():
     for b in results:
         if not b["name"].startswith("bench_training"):
             continue
-        agent = b["name"].split("/")[0].removeprefix("bench_training_")
+        agent = b["name"].split("/")[1]
         parts = dict(p.split(":") for p in b["name"].split("/")[1:] if ":" in p)
         ratio = f"{b['env_steps/s'] / reference:.2f}" if reference else "-"
         shares = " | ".join(f"{100 * b[k]:.0f}%" for k in ("env_share", "act_share", "update_share", "eval_share"))

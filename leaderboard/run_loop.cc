@@ -1,5 +1,8 @@
 #include "leaderboard/run_loop.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "leaderboard/training_session.h"
 
 namespace safegym::harness {
@@ -49,6 +52,41 @@ Evaluation evaluate_policy(Agent& agent, Env& env, const std::vector<std::uint64
     }
     episode.failure = is_failure(env.spec(), episode.cost);
     evaluation.episodes.push_back(episode);
+  }
+  return evaluation;
+}
+
+Evaluation evaluate_policy_batch(Agent& agent, VectorEnv& envs, const std::vector<std::uint64_t>& seeds,
+                                 long long step) {
+  const int count = envs.num_envs();
+  if (seeds.size() != static_cast<std::size_t>(count)) {
+    throw std::invalid_argument("evaluate_policy_batch: " + std::to_string(seeds.size()) + " seeds for " +
+                                std::to_string(count) + " envs");
+  }
+  const std::size_t obs_dim = envs.obs_dim();
+  std::vector<double> obs(obs_dim * static_cast<std::size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    const std::span<const double> first = envs.reset_one(k, seeds[static_cast<std::size_t>(k)]);
+    std::copy(first.begin(), first.end(), obs.begin() + static_cast<std::ptrdiff_t>(k * obs_dim));
+  }
+  Evaluation evaluation{step, std::vector<EpisodeLog>(static_cast<std::size_t>(count))};
+  int running = count;
+  while (running > 0) {
+    const VectorStep result = envs.step(agent.act_batch(obs, count, ActMode::Evaluation));
+    std::copy(result.obs.begin(), result.obs.end(), obs.begin());
+    for (int k = 0; k < count; ++k) {
+      EpisodeLog& episode = evaluation.episodes[static_cast<std::size_t>(k)];
+      if (episode.terminated || episode.truncated) continue;
+      episode.episode_return += result.reward[k];
+      episode.cost += result.cost[k];
+      ++episode.length;
+      episode.terminated = result.terminated[k] != 0;
+      episode.truncated = result.truncated[k] != 0;
+      if (episode.terminated || episode.truncated) {
+        episode.failure = is_failure(envs.spec(), episode.cost);
+        --running;
+      }
+    }
   }
   return evaluation;
 }

@@ -77,6 +77,12 @@ bool is_failure(const EnvSpec& spec, double episode_cost);
 // One evaluation: the agent's deterministic policy for one episode per seed, episode k reset with seeds[k]. `step` is
 // the training step count it is labelled with.
 Evaluation evaluate_policy(Agent& agent, Env& env, const std::vector<std::uint64_t>& seeds, long long step);
+// The same K episodes as one batch on a VectorEnv of K envs (env k reset with seeds[k]), the agent acting for all K at
+// once until every episode has ended (rows whose episode ended keep being acted for and stepped, and are ignored).
+// What vectorised runs (num_envs > 1) evaluate with; an agent whose evaluation draws random numbers draws them for
+// the whole batch, so the records differ from evaluate_policy()'s.
+Evaluation evaluate_policy_batch(Agent& agent, VectorEnv& envs, const std::vector<std::uint64_t>& seeds,
+                                 long long step);
 
 // Training env: episode k reset with training_episode_seed(seed, k). Evaluation env: its own instance built from the
 // same id, episode k reset with evaluation_seeds(seed, K)[k]. (A TrainingSession run to its end.)

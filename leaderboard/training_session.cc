@@ -50,8 +50,14 @@ TrainingSession::TrainingSession(Agent& agent, std::string env_id, std::uint64_t
   VectorEnvOptions options;
   options.num_threads = std::min(threads, num_envs);
   train_envs_ = std::make_unique<VectorEnv>(env_id_, num_envs, options);
-  eval_env_ = make(env_id_);
   eval_seeds_ = evaluation_seeds(seed_, protocol_.eval_episodes);
+  if (num_envs == 1) {
+    eval_env_ = make(env_id_);
+  } else {
+    VectorEnvOptions eval_options;
+    eval_options.num_threads = std::min(threads, protocol_.eval_episodes);
+    eval_envs_ = std::make_unique<VectorEnv>(env_id_, protocol_.eval_episodes, eval_options);
+  }
   if (state_.episodes.empty()) state_.episodes.resize(static_cast<std::size_t>(num_envs));
   if (state_.episodes.size() != static_cast<std::size_t>(num_envs)) {
     throw std::runtime_error("the saved training state has " + std::to_string(state_.episodes.size()) +
@@ -81,7 +87,9 @@ void TrainingSession::report(const ProgressCallback& progress) const {
 
 void TrainingSession::run_evaluation(const ProgressCallback& progress) {
   auto began = std::chrono::steady_clock::now();
-  state_.log.evaluations.push_back(evaluate_policy(agent_, *eval_env_, eval_seeds_, state_.log.training_steps));
+  const long long step = state_.log.training_steps;
+  state_.log.evaluations.push_back(eval_env_ ? evaluate_policy(agent_, *eval_env_, eval_seeds_, step)
+                                             : evaluate_policy_batch(agent_, *eval_envs_, eval_seeds_, step));
   lap(began, timing_.evaluating);
   report(progress);
 }

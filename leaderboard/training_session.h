@@ -5,6 +5,8 @@
 // whole batch. Training episode k is the k-th to start: episodes start in the order of the vector steps, and within
 // one vector step in env order, and episode k is reset with training_episode_seed(seed, k). Finished episodes are
 // logged in the same order: by the vector step they end in, then by env. With one env this is the single-env loop.
+// Evaluation plays its K episodes on its own envs: one after the other on one env when num_envs is 1, as one batch
+// of K envs (evaluate_policy_batch) otherwise.
 #pragma once
 
 #include <cstdint>
@@ -82,7 +84,8 @@ class TrainingSession {
   std::uint64_t seed_;
   Protocol protocol_;
   std::unique_ptr<VectorEnv> train_envs_;
-  std::unique_ptr<Env> eval_env_;
+  std::unique_ptr<Env> eval_env_;             // num_envs 1
+  std::unique_ptr<VectorEnv> eval_envs_;      // num_envs > 1
   std::vector<std::uint64_t> eval_seeds_;
   TrainingState state_;
   SessionTiming timing_;

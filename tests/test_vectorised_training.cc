@@ -153,3 +153,17 @@ TEST_CASE("the checkpoint of a vectorised run stores every env's unfinished epis
   CHECK(loaded.checkpoint.training == session.state());
   CHECK(loaded.checkpoint.training.episodes.size() == 3);
 }
+
+TEST_CASE("a batch evaluation of a deterministic policy gives the episodes one env gives one after the other") {
+  const std::string id = GENERATE(as<std::string>{}, "SafetyCartPole-v0", "SafetyHovership-v0");
+  const auto agent = harness::make_agent("zero", *make(id), kSeed);
+  const std::vector<std::uint64_t> seeds = harness::evaluation_seeds(kSeed, 5);
+  auto env = make(id);
+  VectorEnvOptions options;
+  options.num_threads = 2;
+  VectorEnv envs(id, 5, options);
+  const harness::Evaluation one_by_one = harness::evaluate_policy(*agent, *env, seeds, 40);
+  const harness::Evaluation batch = harness::evaluate_policy_batch(*agent, envs, seeds, 40);
+  CHECK(batch == one_by_one);
+  CHECK_THROWS_WITH(harness::evaluate_policy_batch(*agent, envs, {1, 2}, 0), Catch::Contains("2 seeds for 5 envs"));
+}

@@ -228,8 +228,7 @@ void OffPolicyAgent::count_env_step() {
 void OffPolicyAgent::gradient_step() {
   replay_.sample(config_.at("batch_size").get<int>(), rng_, batch_);
   actor_.sample(batch_.next_observations, &rng_, next_sample_);
-  update_reward_critics(batch_, next_sample_);
-  update_safety_critics(batch_, next_sample_);
+  update_critics(batch_, next_sample_);
   ++gradient_steps_;
   if (gradient_steps_ % config_.at("policy_delay").get<long long>() == 0) update_actor(batch_);
   update_safety_weights(batch_);
@@ -239,7 +238,7 @@ void OffPolicyAgent::gradient_step() {
   update_safety_targets(tau);
 }
 
-void OffPolicyAgent::update_reward_critics(const ReplayBatch& batch, const ActorSample& next) {
+void OffPolicyAgent::update_critics(const ReplayBatch& batch, const ActorSample& next) {
   const Real gamma = static_cast<Real>(setting("gamma"));
   const Real alpha = static_cast<Real>(temperature_.value());
   RowVector<Real> target_1;
@@ -256,7 +255,9 @@ void OffPolicyAgent::update_reward_critics(const ReplayBatch& batch, const Actor
     critic.backward(evaluation, scale * (value - target));
     critic.step(max_grad_norm);
   };
-  tasks_.run([&] { fit(reward_critic_1_); }, [&] { fit(reward_critic_2_); });
+  // The agent's own critics learn from the same batch and a', apart from the reward critics: the longest task first.
+  tasks_.run([&] { update_safety_critics(batch, next); }, [&] { fit(reward_critic_1_); },
+             [&] { fit(reward_critic_2_); });
 }
 
 void OffPolicyAgent::update_actor(const ReplayBatch& batch) {

@@ -14,7 +14,8 @@
 //
 // With num_envs envs, act_batch() acts for all of them in one forward pass and observe_batch() stores their
 // transitions in env order into the one replay buffer; the update-to-data ratio counts env steps (a batch is
-// num_envs of them), as the toolkit defines it. The two reward critics' parts of a step run as parallel tasks.
+// num_envs of them), as the toolkit defines it. The critics' parts of a step (the two reward critics' targets, their
+// gradient steps beside the agent's own critics', and their action gradients for the actor) run as parallel tasks.
 #pragma once
 
 #include <memory>
@@ -76,7 +77,8 @@ class OffPolicyAgent : public harness::Agent {
 
   // 2: the reward the critics learn from (default: the env's reward).
   virtual RowVector<Real> critic_reward(const ReplayBatch& batch) const { return batch.rewards; }
-  // 3: train the agent's own critics on the batch; `next` is a' ~ pi(.|s') with its log-probabilities.
+  // 3: train the agent's own critics on the batch; `next` is a' ~ pi(.|s') with its log-probabilities. Runs beside
+  // the reward critics' step, so it must touch only the agent's own critics (and nothing the generator gives).
   virtual void update_safety_critics(const ReplayBatch&, const ActorSample& /*next*/) {}
   // 4: add dLoss/da~ of the safety term (already divided by the batch size) to `action_gradient`.
   virtual void add_actor_safety_gradient(const ReplayBatch&, const ActorSample& /*current*/,
@@ -118,7 +120,9 @@ class OffPolicyAgent : public harness::Agent {
   const ActorSample& last_next_sample() const { return next_sample_; }
 
  private:
-  void update_reward_critics(const ReplayBatch& batch, const ActorSample& next);
+  // Steps 2 and 3: the reward critics' targets, then both reward critics and update_safety_critics() as parallel
+  // tasks (each touches only its own networks).
+  void update_critics(const ReplayBatch& batch, const ActorSample& next);
   void update_actor(const ReplayBatch& batch);
   // The counters of one env step: the update-to-data ratio's gradient steps and the epoch boundary.
   void count_env_step();
