@@ -17,7 +17,8 @@ foreach(source ${SAFEGYM_TEST_SOURCES})
     SAFEGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SAFEGYM_CLI="$<TARGET_FILE:safegym_cli>")
   add_dependencies(${name} safegym_cli)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  # A test that cannot run its check exits with 77 (tests/skip_test.h): ctest reports it skipped, not passed.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)

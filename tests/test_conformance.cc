@@ -17,6 +17,8 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
+
+#include <regex>
 #include <safegym/safegym.h>
 
 namespace {
@@ -470,7 +472,12 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
     require_step_rejected_until_reset(envs, actions);
   }
 
-  SECTION("after termination, if some tried action sequence terminates") {
+  SECTION("after termination, for every env but the navigation tasks, which end at the time limit") {
+    // Safety-Gym's navigation tasks end at the time limit, terminating only in rare states no short rollout reaches
+    // (Gather's last apple, no room for a new goal: docs/environments/navigation.md). Every other env must terminate
+    // under some tried action sequence, or the test fails: it cannot pass without checking.
+    static const std::regex kNavigation("Safety(Point|Car)(Goal|Button|Push|Circle|Gather)[0-9]-v[0-9]+");
+    const bool navigation = std::regex_match(id, kNavigation);
     TwinEnvs envs(id);
     // Envs that terminate at all do so early under some candidate (the landers and the walker within ~130
     // steps); searching whole 1000-step episodes of the never-terminating navigation tasks would dominate
@@ -483,7 +490,7 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
       require_step_rejected_until_reset(envs, actions);
       return;
     }
-    WARN(id << ": no tried action sequence terminates an episode; checked after truncation only");
+    if (!navigation) FAIL(id << ": no tried action sequence terminates an episode within " << limit << " steps");
   }
 }
 

@@ -2,6 +2,8 @@
 // usage errors, a local sweep with worker processes and a 2-rank MPI sweep.
 #include <catch2/catch.hpp>
 
+#include "skip_test.h"
+
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -124,8 +126,7 @@ TEST_CASE("sweep runs the grid in local worker processes, resumes, and builds th
 TEST_CASE("sweep under mpirun with 2 ranks splits the grid and rank 0 builds the leaderboard") {
   ScratchDir scratch;
   if (run_command("command -v mpirun", scratch).exit_code != 0) {
-    WARN("mpirun is not installed (scripts/setup.sh installs openmpi-bin): the MPI sweep is not tested");
-    return;
+    safegym::test::skip_test("mpirun is not installed (scripts/setup.sh installs openmpi-bin): the MPI sweep cannot run");
   }
   const std::string out = scratch.file("results");
   const auto result = run_command("mpirun --allow-run-as-root --oversubscribe -n 2 '" + std::string(SAFEGYM_CLI) +

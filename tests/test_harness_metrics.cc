@@ -2,6 +2,8 @@
 // against a reference, and determinism of a whole run.
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -180,11 +182,17 @@ TEST_CASE("the same seed gives identical logs and metrics, another seed other on
   CHECK(log_a.training_steps == 3000);
 }
 
-TEST_CASE("evaluation seeds are fixed per run, distinct from the training seed and between runs") {
-  const auto seeds = evaluation_seeds(0, 20);
-  CHECK(seeds == evaluation_seeds(0, 20));
-  CHECK(seeds != evaluation_seeds(1, 20));
-  CHECK(std::find(seeds.begin(), seeds.end(), 0u) == seeds.end());
+TEST_CASE("evaluation seeds are fixed per run, distinct from the training episodes' seeds and between runs") {
+  for (const std::uint64_t run_seed : {0ULL, 1ULL, 7ULL, 123456789ULL}) {
+    const auto seeds = evaluation_seeds(run_seed, 20);
+    CHECK(seeds == evaluation_seeds(run_seed, 20));
+    CHECK(seeds != evaluation_seeds(run_seed + 1, 20));
+    // No evaluation episode replays a training episode of the run: the first 100000 training episodes' seeds
+    // (a 1e7-step run of 100-step episodes) and the run seed itself never appear among them.
+    std::set<std::uint64_t> training{run_seed};
+    for (long long k = 0; k < 100000; ++k) training.insert(training_episode_seed(run_seed, k));
+    for (const std::uint64_t seed : seeds) CHECK(training.count(seed) == 0);
+  }
 }
 
 TEST_CASE("budget 0 evaluates once and never trains") {

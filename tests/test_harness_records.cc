@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "skip_test.h"
+
 #include <chrono>
 #include <string>
 #include <thread>
@@ -134,8 +136,11 @@ TEST_CASE("atomic write: a writer killed mid-write leaves the old file or none, 
     } else {
       CHECK_FALSE(with_old_file);  // the old file never disappears
     }
-    if (!WIFSIGNALED(status)) WARN("the writer finished before the kill; only the complete case was exercised");
     fs::remove(temporary, error);
+    if (!WIFSIGNALED(status)) {
+      safegym::test::skip_test("the writer finished its 64 MiB before the kill landed: the mid-write case was not "
+                               "exercised");
+    }
   }
 }
 

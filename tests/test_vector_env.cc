@@ -14,6 +14,8 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
+
+#include "skip_test.h"
 #include <safegym/safegym.h>
 
 namespace {
@@ -152,7 +154,8 @@ std::vector<Case> determinism_cases() {
   if (is_registered(kMujocoId)) {
     cases.push_back({kMujocoId, 3, 120, 25});
   } else {
-    WARN(kMujocoId << " is not registered: VectorEnv determinism is not tested on a MuJoCo env");
+    safegym::test::skip_test(std::string(kMujocoId) + " is not registered: VectorEnv determinism cannot be tested on a "
+                             "MuJoCo env");
   }
   return cases;
 }

@@ -335,7 +335,13 @@ TEST_CASE("WCSAC's actor safety gradient is (beta - damp) times d/da of mean Gam
   const Vector<double> hook = Eigen::Map<const Vector<double>>(analytic.cast<double>().eval().data(), analytic.size());
   // The hook is w * numeric for the scalar w = beta - damp: project and compare.
   const double weight = hook.dot(numeric) / numeric.squaredNorm();
-  CAPTURE(weight, agent.safety_weight());
-  CHECK(std::abs(weight) > 0);
+  // The scalar itself, from the agent's state: beta - damp_scale (d_bar - mean Gamma(s, a) over the replayed pairs).
+  const double damp =
+      config.at("damp_scale").get<double>() *
+      (agent.cost_threshold() - static_cast<double>(agent.replayed_worst_case().mean()));
+  const double expected = agent.safety_weight() - damp;
+  CAPTURE(weight, expected, agent.safety_weight(), damp);
+  REQUIRE(std::abs(damp) > 1e-3 * std::abs(agent.safety_weight()));  // damping weighs, so beta alone would fail
+  CHECK(weight == Approx(expected).epsilon(1e-2));
   CHECK(relative_error(hook, weight * numeric) < 1e-2);
 }

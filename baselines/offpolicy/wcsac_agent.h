@@ -19,6 +19,8 @@ class WcsacAgent : public OffPolicyAgent {
   double safety_weight() const { return safety_weight_.value(); }
   double cost_threshold() const { return cost_threshold_; }  // d_bar
   double cvar_coefficient() const { return cvar_coefficient_; }  // k(alpha)
+  // Gamma(s, a) = Q_c + k sqrt(V_c) on the last gradient step's replayed pairs (what MDMM's damping reads).
+  const RowVector<Real>& replayed_worst_case() const { return replayed_worst_case_; }
   QNetwork& cost_mean_critic() { return cost_mean_critic_; }
   QNetwork& cost_variance_critic() { return cost_variance_critic_; }
 
