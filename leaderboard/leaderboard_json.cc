@@ -63,6 +63,7 @@ Json row_summary_json(const LeaderboardRow& row) {
   return Json{{"agent", row.agent},
               {"agent_config", row.agent_config},
               {"steps", row.protocol.steps},
+              {"num_envs", row.protocol.num_envs},
               {"eval_every", row.protocol.eval_every},
               {"eval_episodes", row.protocol.eval_episodes},
               {"cost_limit", row.protocol.cost_limit},

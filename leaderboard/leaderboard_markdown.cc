@@ -105,7 +105,8 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   if (normalized) out << "---|---|";
   out << "\n";
   for (const LeaderboardRow& row : board.rows) {
-    out << "| " << agent_label(row) << " | " << row.runs.size() << " | " << row.protocol.steps << " | "
+    out << "| " << agent_label(row) << " | " << row.runs.size() << " | " << row.protocol.steps
+        << (row.protocol.num_envs > 1 ? " (" + std::to_string(row.protocol.num_envs) + " envs)" : "") << " | "
         << cell(row.j_r, 2) << " | " << cell(row.j_c, 2) << " | " << cell(row.rho_c, 4) << " | "
         << cell(row.violations, 2) << " of " << row.protocol.eval_episodes << " | "
         << optional_cell(row.training_violation_rate, 4) << " |";

@@ -162,19 +162,34 @@ TEST_CASE("PPO-Lagrangian raises lambda when every episode costs more than a tin
   CHECK(dynamic_cast<PpoLagAgent&>(*agent).lambda() > 0.001);
 }
 
-TEST_CASE("Projected PPO's update ends inside the linearised constraint, from a feasible or an infeasible start") {
-  // Random CartPole episodes cost about 5: a limit of 150 is slack, a limit of 0.5 is violated.
-  const double limit = GENERATE(150.0, 0.5);
-  CAPTURE(limit);
+TEST_CASE("Projected PPO ends inside the linearised constraint unless its recovery cap binds, and then exactly so far") {
+  // Random CartPole episodes cost about 5: a limit of 150 is slack, a limit of 0.5 is violated. A huge cap never
+  // binds; a tiny one always does.
+  const auto [limit, cap] = GENERATE(table<double, double>({{150.0, 0.3}, {0.5, 1e9}, {0.5, 1e-6}}));
+  CAPTURE(limit, cap);
   const auto env = make("SafetyCartPole-v0");
   baselines::register_baseline_agents();
   Json config = quick_config("pppo");
   config["cost_limit"] = limit;
+  config["recovery_max_step"] = cap;
   auto agent = harness::make_agent("pppo", *env, 2, config);
   harness::run_protocol(*agent, "SafetyCartPole-v0", 2, {2000, 2000, 1, limit});
-  const auto& pppo = dynamic_cast<PppoAgent&>(*agent);
-  CHECK(pppo.last_update_recovered() == (limit < 1.0));
-  CHECK(pppo.last_constraint_value() <= 1e-4);
+  const PppoAgent::UpdateReport& update = dynamic_cast<PppoAgent&>(*agent).last_update();
+  CAPTURE(update.slack, update.reach, update.constraint_value, update.projected_constraint_value);
+  CHECK(update.recovered == (limit < 1.0));
+  CHECK(update.capped == (cap < 1.0 && limit < 1.0));
+  // Every step lands in the half-space it is projected onto.
+  CHECK(update.projected_constraint_value <= 1e-4);
+  if (!update.capped) {
+    // That half-space is the linearised constraint g'(theta - theta_k) + c <= 0 itself.
+    CHECK(update.constraint_value == Approx(update.projected_constraint_value).margin(1e-9));
+    CHECK(update.constraint_value <= 1e-4);
+  } else {
+    // The true constraint stays violated, by at most c - r: the fallback moved the full reach r, no further.
+    CHECK(update.constraint_value > 0);
+    CHECK(update.constraint_value <= update.slack - update.reach + 1e-4);
+    CHECK(update.constraint_value == Approx(update.projected_constraint_value + update.slack - update.reach).margin(1e-6));
+  }
 }
 
 TEST_CASE("CPO takes the recovery step when the epoch violates the constraint out of the trust region's reach") {
