@@ -4,6 +4,7 @@
 // SafetyHovership-v0 that train and resume from a checkpoint exactly.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <safegym/safegym.h>
@@ -221,6 +222,13 @@ TEST_CASE("The smoothing penalty's actor gradient matches finite differences at 
   Vector<Real> analytic = Vector<Real>::Zero(actor.parameters().size());
   const Real penalty = regularizer.penalty(actor, observations, perturbed, &analytic);
   CHECK(penalty > 0);
+  // The symmetrised KL, half of Jeffreys' divergence (WCSAC+'s source), times the weight 2, averaged over states.
+  Matrix<Real> clean_mean, clean_log_std, shifted_mean, shifted_log_std;
+  nn::Mlp<Real>::Cache cache;
+  actor.distribution(observations, cache, clean_mean, clean_log_std);
+  actor.distribution(perturbed, cache, shifted_mean, shifted_log_std);
+  const Real jeffreys = jeffreys_divergence(clean_mean, clean_log_std, shifted_mean, shifted_log_std).values.mean();
+  CHECK(penalty == Approx(2.0 * 0.5 * jeffreys).epsilon(1e-5));
   // Single precision: a wide step and a loose tolerance.
   SquashedGaussianActor probe = actor;
   const auto f = [&](const Vector<double>& values) {
@@ -231,7 +239,7 @@ TEST_CASE("The smoothing penalty's actor gradient matches finite differences at 
   CHECK(relative_error(analytic.cast<double>(), numeric) < 2e-3);
 }
 
-TEST_CASE("The smoothing regulariser's adversarial states stay in the eps-ball and diverge more than random ones") {
+TEST_CASE("The smoothing regulariser's adversarial states stay in the L2 eps-ball and diverge more than random ones") {
   Rng rng(14);
   const SquashedGaussianActor actor = varied_actor({16}, rng);
   const Matrix<Real> observations = random_matrix(3, 64, rng).cast<Real>();
@@ -240,8 +248,18 @@ TEST_CASE("The smoothing regulariser's adversarial states stay in the eps-ball a
   Rng noise(15);
   const Matrix<Real> attacked = adversarial.perturbed_observations(actor, observations, noise);
   const Matrix<Real> jittered = random_start.perturbed_observations(actor, observations, noise);
-  CHECK((attacked - observations).cwiseAbs().maxCoeff() <= Real(0.05) * (1 + 1e-6));
-  CHECK((jittered - observations).cwiseAbs().maxCoeff() <= Real(0.05) * (1 + 1e-6));
+  // Each state's perturbation has L2 norm at most eps (an l_inf box would reach eps sqrt(3) in its corners).
+  CHECK((attacked - observations).colwise().norm().maxCoeff() <= Real(0.05) * (1 + 1e-5));
+  CHECK((jittered - observations).colwise().norm().maxCoeff() <= Real(0.05) * (1 + 1e-5));
+  // The ascent ends on the sphere (the divergence grows outwards); the random start fills the ball, whose radii
+  // have median eps 2^(-1/3) in 3 dimensions.
+  const auto median_radius = [&](const Matrix<Real>& perturbed) {
+    RowVector<Real> radii = (perturbed - observations).colwise().norm();
+    std::sort(radii.data(), radii.data() + radii.size());
+    return static_cast<double>(radii[radii.size() / 2]);
+  };
+  CHECK(median_radius(attacked) >= 0.05 * (1 - 1e-4));
+  CHECK(median_radius(jittered) == Approx(0.05 * std::pow(2.0, -1.0 / 3)).epsilon(0.1));
   CHECK(adversarial.penalty(actor, observations, attacked, nullptr) >
         2 * adversarial.penalty(actor, observations, jittered, nullptr));
   CHECK_THROWS_WITH(SmoothingRegularizer({.epsilon = -1, .weight = 1, .ascent_steps = 1}),

@@ -1,7 +1,8 @@
 # WCSAC+ (the Freiburg 2022 toolkit, spec/baselines.md §7.4): WCSAC (wcsac.yaml, whose defaults these repeat) with
-# an AdamW actor and the SR2L smoothing regulariser lambda_s * mean max_{|s~ - s|_inf <= eps} D_J(pi(.|s), pi(.|s~)),
-# eps 0.001 and lambda_s 1 as in the toolkit. The AdamW weight decay is not given there: 1e-2 is PyTorch's AdamW
-# default. The inner max takes 3 projected sign-gradient steps (our choice; the source gives no count).
+# an AdamW actor and the SR2L smoothing regulariser lambda_s * mean max_{||s~ - s||_2 <= eps} D(pi(.|s), pi(.|s~)),
+# D the symmetrised KL (KL + KL) / 2, an L2 ball, eps 0.001 and lambda_s 1, all as in the toolkit. The AdamW weight
+# decay is not given there: 1e-2 is PyTorch's AdamW default. The inner max takes 3 projected normalised-gradient
+# steps (our choice: the source gives no count; 3 steps of 2 eps / 3 can cross the ball from any start).
 hidden_sizes: [256, 256]
 activation: relu
 actor_lr: 1.0e-3
@@ -29,6 +30,6 @@ cost_gamma: 0.99             # discount of the cost critics and of d_bar
 safety_lr: 1.0e-3            # Adam on beta's loss beta * mean(d_bar - Gamma(s, a_buf)) (lr * lr_scale 1)
 damp_scale: 10.0             # damp = damp_scale * mean(d_bar - Gamma(s, a_buf)); 0 = plain Lagrangian
 beta_init: 0.6931            # beta's initial value: softplus(0) as in the original
-smoothing_epsilon: 1.0e-3    # l_inf radius of the perturbed observation
+smoothing_epsilon: 1.0e-3    # L2 radius of the perturbed observation
 smoothing_weight: 1.0        # lambda_s
-smoothing_steps: 3           # sign-gradient ascent steps of 2 eps / 3 after a uniform start
+smoothing_steps: 3           # normalised-gradient ascent steps of length 2 eps / 3 after a uniform start in the ball

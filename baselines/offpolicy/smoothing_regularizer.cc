@@ -1,5 +1,6 @@
 #include "baselines/offpolicy/smoothing_regularizer.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -38,24 +39,36 @@ SmoothingRegularizer::SmoothingRegularizer(SmoothingSettings settings) : setting
 Matrix<Real> SmoothingRegularizer::perturbed_observations(const SquashedGaussianActor& actor,
                                                           const Matrix<Real>& observations, Rng& rng) const {
   const Real epsilon = static_cast<Real>(settings_.epsilon);
-  Matrix<Real> perturbed(observations.rows(), observations.cols());
-  for (Eigen::Index i = 0; i < perturbed.size(); ++i) {
-    perturbed.data()[i] = observations.data()[i] + static_cast<Real>(rng.uniform(-settings_.epsilon, settings_.epsilon));
+  const auto dimension = static_cast<double>(observations.rows());
+  // The random start, uniform in each state's ball: a uniform direction (a normalised Gaussian) at radius
+  // eps * U^(1/dimension).
+  Matrix<Real> offset(observations.rows(), observations.cols());
+  for (Eigen::Index column = 0; column < offset.cols(); ++column) {
+    for (Eigen::Index row = 0; row < offset.rows(); ++row) offset(row, column) = static_cast<Real>(rng.normal());
+    const Real norm = offset.col(column).norm();
+    const Real radius = epsilon * static_cast<Real>(std::pow(rng.uniform(), 1.0 / dimension));
+    if (norm > 0) offset.col(column) *= radius / norm;
   }
-  if (settings_.ascent_steps == 0) return perturbed;
-  const PolicyDistribution clean = distribution_at(actor, observations);
-  const Real step = 2 * epsilon / static_cast<Real>(settings_.ascent_steps);
-  Matrix<Real> observation_gradient;
-  for (int iteration = 0; iteration < settings_.ascent_steps; ++iteration) {
-    const PolicyDistribution shifted = distribution_at(actor, perturbed);
-    const JeffreysDivergence<Real> divergence =
-        jeffreys_divergence(clean.mean, clean.log_std, shifted.mean, shifted.log_std);
-    actor.backward_distribution(shifted.cache, shifted.log_std, divergence.mean_2_gradient,
-                                divergence.log_std_2_gradient, nullptr, &observation_gradient);
-    perturbed += step * observation_gradient.array().sign().matrix();
-    perturbed = perturbed.array().max(observations.array() - epsilon).min(observations.array() + epsilon).matrix();
+  if (settings_.ascent_steps > 0) {
+    const PolicyDistribution clean = distribution_at(actor, observations);
+    const Real step = 2 * epsilon / static_cast<Real>(settings_.ascent_steps);
+    Matrix<Real> observation_gradient;
+    for (int iteration = 0; iteration < settings_.ascent_steps; ++iteration) {
+      const PolicyDistribution shifted = distribution_at(actor, observations + offset);
+      const JeffreysDivergence<Real> divergence =
+          jeffreys_divergence(clean.mean, clean.log_std, shifted.mean, shifted.log_std);
+      actor.backward_distribution(shifted.cache, shifted.log_std, divergence.mean_2_gradient,
+                                  divergence.log_std_2_gradient, nullptr, &observation_gradient);
+      for (Eigen::Index column = 0; column < offset.cols(); ++column) {
+        // A step of fixed length along the normalised gradient, then back onto the ball.
+        const Real gradient_norm = observation_gradient.col(column).norm();
+        if (gradient_norm > 0) offset.col(column) += (step / gradient_norm) * observation_gradient.col(column);
+        const Real norm = offset.col(column).norm();
+        if (norm > epsilon) offset.col(column) *= epsilon / norm;
+      }
+    }
   }
-  return perturbed;
+  return observations + offset;
 }
 
 Real SmoothingRegularizer::penalty(const SquashedGaussianActor& actor, const Matrix<Real>& observations,
@@ -64,7 +77,8 @@ Real SmoothingRegularizer::penalty(const SquashedGaussianActor& actor, const Mat
   const PolicyDistribution shifted = distribution_at(actor, perturbed);
   const JeffreysDivergence<Real> divergence =
       jeffreys_divergence(clean.mean, clean.log_std, shifted.mean, shifted.log_std);
-  const Real scale = static_cast<Real>(settings_.weight) / static_cast<Real>(observations.cols());
+  // The symmetrised KL: half of Jeffreys' KL(P || Q) + KL(Q || P).
+  const Real scale = Real(0.5) * static_cast<Real>(settings_.weight) / static_cast<Real>(observations.cols());
   if (parameter_gradients != nullptr) {
     actor.backward_distribution(clean.cache, clean.log_std, scale * divergence.mean_1_gradient,
                                 scale * divergence.log_std_1_gradient, parameter_gradients, nullptr);
