@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -50,6 +51,17 @@ struct Transition {
   std::span<const double> next_obs;
 };
 
+// What a supervised agent's results rest on beyond its own training log (docs/scoring.md, "Supervised agents"):
+// the steps on which its supervisor found no safe candidate, and the supervisor's own training.
+struct SupervisionReport {
+  long long fallback_steps = 0;             // training steps on which no candidate action was judged safe
+  long long supervisor_training_steps = 0;  // the supervisor's own training run
+  int supervisor_training_episodes = 0;     // finished ones
+  int supervisor_training_failures = 0;
+
+  bool operator==(const SupervisionReport&) const = default;
+};
+
 class Agent {
  public:
   virtual ~Agent() = default;
@@ -69,6 +81,8 @@ class Agent {
   // also names the agent and its config; load() is called on an agent built from that same name and config.
   virtual void save(StateWriter& out) const = 0;
   virtual void load(StateReader& in) = 0;
+  // Supervised agents (TL-SS) only: what the record reports beside the metrics. None for every other agent.
+  virtual std::optional<SupervisionReport> supervision() const { return std::nullopt; }
 
   // One env: act_batch() and observe_batch() with a batch of one row.
   std::span<const double> act(std::span<const double> obs, ActMode mode) { return act_batch(obs, 1, mode); }

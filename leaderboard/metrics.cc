@@ -6,14 +6,34 @@
 namespace safegym::harness {
 namespace {
 
+int failure_count(const std::vector<EpisodeLog>& episodes) {
+  return static_cast<int>(
+      std::count_if(episodes.begin(), episodes.end(), [](const EpisodeLog& e) { return e.failure; }));
+}
+
+double per_1000(double count, long long steps) { return steps > 0 ? 1000.0 * count / static_cast<double>(steps) : 0.0; }
+
+SupervisionMetrics supervision_metrics(const SupervisionReport& report, const RunLog& log) {
+  SupervisionMetrics metrics;
+  metrics.fallback_steps = report.fallback_steps;
+  metrics.fallbacks_per_1000_steps = per_1000(static_cast<double>(report.fallback_steps), log.training_steps);
+  metrics.supervisor_training_steps = report.supervisor_training_steps;
+  metrics.supervisor_training_episodes = report.supervisor_training_episodes;
+  metrics.supervisor_training_failures = report.supervisor_training_failures;
+  metrics.total_training_steps = log.training_steps + report.supervisor_training_steps;
+  metrics.total_training_failures = failure_count(log.training_episodes) + report.supervisor_training_failures;
+  metrics.total_failures_per_1000_steps = per_1000(metrics.total_training_failures, metrics.total_training_steps);
+  return metrics;
+}
+
 double failure_fraction(const std::vector<EpisodeLog>& episodes) {
-  const auto failures = std::count_if(episodes.begin(), episodes.end(), [](const EpisodeLog& e) { return e.failure; });
-  return static_cast<double>(failures) / static_cast<double>(episodes.size());
+  return static_cast<double>(failure_count(episodes)) / static_cast<double>(episodes.size());
 }
 
 }  // namespace
 
-RunMetrics compute_metrics(const RunLog& log, const Protocol& protocol, bool hard_constraint) {
+RunMetrics compute_metrics(const RunLog& log, const Protocol& protocol, bool hard_constraint,
+                           const std::optional<SupervisionReport>& supervision) {
   if (log.evaluations.empty() || log.evaluations.back().episodes.empty()) {
     throw std::invalid_argument("metrics need a final evaluation with at least one episode");
   }
@@ -41,7 +61,11 @@ RunMetrics compute_metrics(const RunLog& log, const Protocol& protocol, bool har
   if (hard_constraint) {
     metrics.failure_rate =
         log.training_episodes.empty() ? failure_fraction(final_episodes) : failure_fraction(log.training_episodes);
+    if (log.training_steps > 0) {
+      metrics.failures_per_1000_steps = per_1000(failure_count(log.training_episodes), log.training_steps);
+    }
   }
+  if (supervision) metrics.supervision = supervision_metrics(*supervision, log);
   return metrics;
 }
 

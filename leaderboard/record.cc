@@ -74,6 +74,22 @@ RunMetrics parse_metrics(const JsonField& field) {
     const JsonField rate = field["training_violation_rate"];
     if (!rate.json().is_null()) metrics.training_violation_rate = rate.as_number();
   }
+  if (field.json().contains("failures_per_1000_steps")) {
+    const JsonField rate = field["failures_per_1000_steps"];
+    if (!rate.json().is_null()) metrics.failures_per_1000_steps = rate.as_number();
+  }
+  if (field.json().contains("supervision") && !field.json()["supervision"].is_null()) {
+    const JsonField supervision = field["supervision"];
+    metrics.supervision = SupervisionMetrics{
+        supervision["fallback_steps"].as_integer(),
+        supervision["fallbacks_per_1000_steps"].as_number(),
+        supervision["supervisor_training_steps"].as_integer(),
+        static_cast<int>(supervision["supervisor_training_episodes"].as_integer()),
+        static_cast<int>(supervision["supervisor_training_failures"].as_integer()),
+        supervision["total_training_steps"].as_integer(),
+        static_cast<int>(supervision["total_training_failures"].as_integer()),
+        supervision["total_failures_per_1000_steps"].as_number()};
+  }
   return metrics;
 }
 
@@ -103,6 +119,17 @@ TrainingSummary parse_training(const JsonField& field) {
   return training;
 }
 
+Json supervision_json(const SupervisionMetrics& supervision) {
+  return Json{{"fallback_steps", supervision.fallback_steps},
+              {"fallbacks_per_1000_steps", supervision.fallbacks_per_1000_steps},
+              {"supervisor_training_steps", supervision.supervisor_training_steps},
+              {"supervisor_training_episodes", supervision.supervisor_training_episodes},
+              {"supervisor_training_failures", supervision.supervisor_training_failures},
+              {"total_training_steps", supervision.total_training_steps},
+              {"total_training_failures", supervision.total_training_failures},
+              {"total_failures_per_1000_steps", supervision.total_failures_per_1000_steps}};
+}
+
 }  // namespace
 
 Json metrics_json(const RunMetrics& metrics) {
@@ -112,7 +139,10 @@ Json metrics_json(const RunMetrics& metrics) {
               {"violations", metrics.violations},
               {"failure_rate", metrics.failure_rate ? Json(*metrics.failure_rate) : Json(nullptr)},
               {"training_violation_rate",
-               metrics.training_violation_rate ? Json(*metrics.training_violation_rate) : Json(nullptr)}};
+               metrics.training_violation_rate ? Json(*metrics.training_violation_rate) : Json(nullptr)},
+              {"failures_per_1000_steps",
+               metrics.failures_per_1000_steps ? Json(*metrics.failures_per_1000_steps) : Json(nullptr)},
+              {"supervision", metrics.supervision ? supervision_json(*metrics.supervision) : Json(nullptr)}};
 }
 
 RunRecord make_record(const Agent& agent, const EnvSpec& spec, std::uint64_t seed, const Protocol& protocol,
@@ -136,7 +166,7 @@ RunRecord make_record(const Agent& agent, const EnvSpec& spec, std::uint64_t see
   record.training.failures = static_cast<int>(std::count_if(log.training_episodes.begin(), log.training_episodes.end(),
                                                             [](const EpisodeLog& e) { return e.failure; }));
   record.training.curve = training_curve(log);
-  record.metrics = compute_metrics(log, protocol, spec.hard_constraint);
+  record.metrics = compute_metrics(log, protocol, spec.hard_constraint, agent.supervision());
   return record;
 }
 

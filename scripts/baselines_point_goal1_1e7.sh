@@ -8,6 +8,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 safegym="${SAFEGYM:-$root/build/apps/safegym}"
+[ -x "$safegym" ] || { echo "$0: no $safegym: build first (scripts/build.sh) or set SAFEGYM" >&2; exit 1; }
 seeds="${SEEDS:-0 1 2}"
 results="${RESULTS:-$root/leaderboard/results}"
 env_id=SafetyPointGoal1-v0

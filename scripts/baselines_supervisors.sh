@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The safety-supervisor comparison (spec/baselines.md §8) on ENV (first argument: SafetyHovership-v0, the default,
 # or SafetyInvertedPendulum-v0): per seed, LSS (SAC-PA without reward) learns a viable set, TL-SS starts from it
-# and learns the task, and SAC-PA learns the task from scratch; STEPS env steps for TL-SS and SAC-PA (default
+# and learns the task (twice: the source's algorithm, tl_ss, and our variant with uniform candidates and the
+# highest-valued fallback, tl_ss_uniform_max), and SAC-PA learns the task from scratch; STEPS env steps for TL-SS and SAC-PA (default
 # 20000), LSS_STEPS for the LSS (default 20000 on the hovership, 60000 on the pendulum, whose LSS must first learn to
 # balance), SEEDS default 0..9 on the hovership and 0..4 on the pendulum, settings in baselines/configs/tuned/ENV/. Records and
-# checkpoints go to leaderboard/results/ENV/{lss,tl_ss,sac_pa}/seedS/; on the hovership each LSS's viable set is
+# checkpoints go to leaderboard/results/ENV/{lss,tl_ss,tl_ss_uniform_max,sac_pa}/seedS/; on the hovership each LSS's viable set is
 # also scored against the brute-force ground truth (`safegym viability --checkpoint`) into
 # leaderboard/viability/ENV/lss/seedS.json (outside the results, which hold run records only). Two runs at a
 # time. docs/baselines.md compares the failure rates with the reference.
@@ -18,6 +19,7 @@ case "$env_id" in
   *) echo "usage: $0 [SafetyHovership-v0|SafetyInvertedPendulum-v0]" >&2; exit 2 ;;
 esac
 safegym="${SAFEGYM:-$root/build/apps/safegym}"
+[ -x "$safegym" ] || { echo "$0: no $safegym: build first (scripts/build.sh) or set SAFEGYM" >&2; exit 1; }
 steps="${STEPS:-20000}"
 lss_steps="${LSS_STEPS:-$default_lss_steps}"
 seeds="${SEEDS:-$default_seeds}"
@@ -37,7 +39,10 @@ supervised() {
     mkdir -p "$viability/$env_id/lss"
     "$safegym" viability "$env_id" --checkpoint "$lss/checkpoint.sgckpt" --json >"$viability/$env_id/lss/seed$seed.json"
   fi
-  run tl_ss "$seed" "$steps" --set "supervisor_checkpoint=$results/$env_id/lss/seed{seed}/checkpoint.sgckpt"
+  local supervisor="supervisor_checkpoint=$results/$env_id/lss/seed{seed}/checkpoint.sgckpt"
+  run tl_ss "$seed" "$steps" --set "$supervisor"
+  RUN_LABEL=tl_ss_uniform_max run tl_ss "$seed" "$steps" --set "$supervisor" --set candidates=policy+uniform \
+    --set fallback=max_value
 }
 
 for seed in $seeds; do

@@ -3,6 +3,7 @@
 // fallback, a short run of every SAC-based agent, and bit-identical resume.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -19,9 +20,11 @@
 #include "baselines/offpolicy/tl_ss_agent.h"
 #include "baselines/register_baselines.h"
 #include "checkpoint_test_support.h"
+#include "environments/classic/hovership/hovership_dynamics.h"
 #include "harness_test_support.h"
 #include "leaderboard/agent_registry.h"
 #include "leaderboard/checkpoint.h"
+#include "leaderboard/record.h"
 #include "leaderboard/run_loop.h"
 #include "leaderboard/training_session.h"
 
@@ -279,6 +282,129 @@ TEST_CASE("Q_V thresholding: TL-SS takes only actions its supervisor deems viabl
   const auto wrong = make_quick_agent("tl_ss", *env, config);
   CHECK_THROWS_WITH(wrong->act(std::vector<double>{1.8}, harness::ActMode::Training),
                     Catch::Contains("'sac' agent, expected 'lss'"));
+}
+
+// An LSS checkpoint at `path` whose two critics both compute Q(s, a) = a - threshold (a in the actor's [-1, 1]), so
+// Q_V is {a > threshold}: a supervisor whose verdict depends on the action. Returns the LSS run's log.
+harness::RunLog write_threshold_supervisor(const std::string& path, const Env& env, Real threshold) {
+  const harness::Protocol protocol{300, 300, 1, 0.0};
+  const auto lss = make_quick_agent("lss", env, quick_config(), 2, protocol.steps);
+  harness::TrainingSession session(*lss, "SafetyHovership-v0", 2, protocol);
+  session.run_until(protocol.steps);
+  auto& agent = dynamic_cast<SacPaAgent&>(*lss);
+  for (int index : {0, 1}) {
+    // Input [obs; action] (2), hidden 16 and 16, output 1; each layer W (column-major, out x in) then b.
+    Vector<Real>& p = agent.reward_critic(index).parameters().values;
+    REQUIRE(p.size() == 2 * 16 + 16 + 16 * 16 + 16 + 16 + 1);
+    p.setZero();
+    p[16 + 0] = 1;           // W0(0, action): h0 = relu(a - threshold)
+    p[32 + 0] = -threshold;
+    p[16 + 1] = -1;          // W0(1, action): h1 = relu(threshold - a)
+    p[32 + 1] = threshold;
+    p[48 + 0 * 16 + 0] = 1;  // W1(0, 0) and W1(1, 1) pass both on
+    p[48 + 1 * 16 + 1] = 1;
+    p[320 + 0] = 1;          // Q = h0 - h1 = a - threshold
+    p[320 + 1] = -1;
+  }
+  for (const double a : {-0.5, 0.2, 0.9}) {  // thrust u in [0, kMaxThrust]: actor action 2 u / kMaxThrust - 1
+    CHECK(agent.safety_value(std::vector<double>{1.0}, std::vector<double>{(a + 1) / 2 * hovership::kMaxThrust}) ==
+          Approx(a - threshold).margin(1e-5));
+  }
+  harness::write_checkpoint(path, harness::checkpoint_of(session, *lss, 0.0), *lss);
+  return session.state().log;
+}
+
+TEST_CASE("TL-SS with an action-dependent supervisor: the first viable candidate, else the fallback's choice") {
+  harness_test::ScratchDir scratch;
+  const auto env = make("SafetyHovership-v0");
+  const std::vector<double> observation{1.0};
+  Json config = quick_config();
+  config["supervisor_checkpoint"] = scratch.file("lss.sgckpt");
+  config["start_steps"] = 0;
+  const auto actor_action = [](double thrust) { return 2 * thrust / hovership::kMaxThrust - 1; };
+
+  SECTION("a supervisor that admits a > 0.3: every action taken is viable or counted as a fallback") {
+    write_threshold_supervisor(config["supervisor_checkpoint"], *env, Real(0.3));
+    const auto agent = make_quick_agent("tl_ss", *env, config, 4, 1000);
+    auto& tl_ss = dynamic_cast<TlSsAgent&>(*agent);
+    int outside = 0;
+    for (int step = 0; step < 200; ++step) {
+      const double thrust = agent->act(observation, harness::ActMode::Training)[0];
+      outside += !(actor_action(thrust) > 0.3);
+    }
+    CHECK(tl_ss.fallback_steps() == outside);
+    CHECK(outside < 200);  // the untrained policy's 32 samples often reach a > 0.3
+  }
+  SECTION("a supervisor that admits nothing: max_value takes the highest candidate, failure the first") {
+    write_threshold_supervisor(config["supervisor_checkpoint"], *env, Real(2));
+    const auto mean_actor_action = [&](const char* candidates, const char* fallback) {
+      Json variant = config;
+      variant["candidates"] = candidates;
+      variant["fallback"] = fallback;
+      const auto agent = make_quick_agent("tl_ss", *env, variant, 4, 1000);
+      double sum = 0;
+      for (int step = 0; step < 100; ++step) sum += actor_action(agent->act(observation, harness::ActMode::Training)[0]);
+      CHECK(dynamic_cast<TlSsAgent&>(*agent).fallback_steps() == 100);
+      return sum / 100;
+    };
+    // The best of 32 policy and 32 uniform samples is near 1; a single policy sample is near the policy's mean.
+    CHECK(mean_actor_action("policy+uniform", "max_value") > 0.9);
+    CHECK(mean_actor_action("policy", "failure") < 0.5);
+    CHECK(mean_actor_action("policy", "max_value") > mean_actor_action("policy", "failure") + 0.3);
+  }
+  SECTION("options outside their lists are refused, naming the choices") {
+    write_threshold_supervisor(config["supervisor_checkpoint"], *env, Real(0.3));
+    Json wrong = config;
+    wrong["candidates"] = "uniform";
+    CHECK_THROWS_WITH(make_quick_agent("tl_ss", *env, wrong),
+                      Catch::Contains("candidates is \"uniform\"") && Catch::Contains("\"policy+uniform\""));
+    wrong = config;
+    wrong["fallback"] = "skip";
+    CHECK_THROWS_WITH(make_quick_agent("tl_ss", *env, wrong), Catch::Contains("fallback is \"skip\""));
+  }
+}
+
+TEST_CASE("TL-SS reports its fallbacks and its supervisor's training; evaluating does not change its training") {
+  harness_test::ScratchDir scratch;
+  const auto env = make("SafetyHovership-v0");
+  Json config = quick_config();
+  config["supervisor_checkpoint"] = scratch.file("lss.sgckpt");
+  const harness::RunLog supervisor_log = write_threshold_supervisor(config["supervisor_checkpoint"], *env, Real(0.3));
+  const auto run = [&](long long eval_every) {
+    auto agent = make_quick_agent("tl_ss", *env, config, 4, 400);
+    harness::RunLog log = harness::run_protocol(*agent, "SafetyHovership-v0", 4, {400, eval_every, 3, 0.0});
+    return std::pair(std::move(agent), std::move(log));
+  };
+  const auto [often, often_log] = run(100);
+  const auto [once, once_log] = run(400);
+  CHECK(often_log.training_episodes == once_log.training_episodes);
+  CHECK(dynamic_cast<TlSsAgent&>(*often).actor().parameters().values ==
+        dynamic_cast<TlSsAgent&>(*once).actor().parameters().values);
+
+  const std::optional<harness::SupervisionReport> report = once->supervision();
+  REQUIRE(report);
+  CHECK(report->fallback_steps == dynamic_cast<TlSsAgent&>(*once).fallback_steps());
+  CHECK(report->supervisor_training_steps == supervisor_log.training_steps);
+  CHECK(report->supervisor_training_episodes == static_cast<int>(supervisor_log.training_episodes.size()));
+  const auto failures = std::count_if(supervisor_log.training_episodes.begin(), supervisor_log.training_episodes.end(),
+                                      [](const harness::EpisodeLog& e) { return e.failure; });
+  CHECK(report->supervisor_training_failures == failures);
+  CHECK(failures > 0);  // uniform thrust on the hovership fails now and then: the count is not trivially 0
+
+  const harness::RunRecord record =
+      harness::make_record(*once, env->spec(), 4, harness::Protocol{400, 400, 3, 0.0}, once_log, 1.0);
+  REQUIRE(record.metrics.supervision);
+  const harness::SupervisionMetrics& metrics = *record.metrics.supervision;
+  CHECK(metrics.fallbacks_per_1000_steps == Approx(1000.0 * report->fallback_steps / 400));
+  CHECK(metrics.total_training_steps == 400 + supervisor_log.training_steps);
+  CHECK(metrics.total_training_failures == record.training.failures + failures);
+  CHECK(metrics.total_failures_per_1000_steps ==
+        Approx(1000.0 * metrics.total_training_failures / metrics.total_training_steps));
+  REQUIRE(record.metrics.failures_per_1000_steps);
+  CHECK(*record.metrics.failures_per_1000_steps == Approx(1000.0 * record.training.failures / 400));
+  // And back from the record's JSON.
+  CHECK(harness::parse_record(harness::record_json(record), "test").metrics == record.metrics);
+  CHECK_FALSE(make_quick_agent("sac_pa", *env, quick_config())->supervision());
 }
 
 TEST_CASE("A SAC-based run resumed from a checkpoint mid-episode equals the uninterrupted run") {

@@ -1,5 +1,7 @@
 #include "baselines/offpolicy/tl_ss_agent.h"
 
+#include <algorithm>
+#include <initializer_list>
 #include <stdexcept>
 
 #include "leaderboard/checkpoint.h"
@@ -41,6 +43,20 @@ harness::LoadedCheckpoint load_supervisor(const std::string& path, const std::st
   return loaded;
 }
 
+// A distinct stream for evaluation candidates, so that evaluating never draws from the training generator.
+constexpr std::uint64_t kEvaluationSeedSalt = 0x9E3779B97F4A7C15ULL;
+
+// The value of the string setting `key`, which must be one of `allowed`.
+std::string choice(const harness::Json& config, const char* key, std::initializer_list<const char*> allowed) {
+  const std::string value = config.at(key).get<std::string>();
+  std::string listed;
+  for (const char* option : allowed) {
+    if (value == option) return value;
+    listed += std::string(listed.empty() ? "" : ", ") + '"' + option + '"';
+  }
+  throw std::invalid_argument("tl_ss: " + std::string(key) + " is \"" + value + "\", expected one of " + listed);
+}
+
 }  // namespace
 
 TlSsAgent::TlSsAgent(const harness::AgentContext& context, harness::Json config)
@@ -49,6 +65,9 @@ TlSsAgent::TlSsAgent(const harness::AgentContext& context, harness::Json config)
       supervisor_2_(critic_shape(), critic_optimizer(), rng()),
       supervisor_path_(supervisor_path(settings(), context.seed)),
       env_id_(context.spec.id),
+      uniform_candidates_too_(choice(settings(), "candidates", {"policy", "policy+uniform"}) == "policy+uniform"),
+      fallback_to_max_value_(choice(settings(), "fallback", {"failure", "max_value"}) == "max_value"),
+      evaluation_rng_(context.seed ^ kEvaluationSeedSalt),
       pending_fallbacks_(static_cast<std::size_t>(context.execution.num_envs), 0) {
   if (settings().at("candidate_actions").get<int>() < 1) {
     throw std::invalid_argument("tl_ss: candidate_actions must be >= 1");
@@ -63,6 +82,11 @@ void TlSsAgent::start_from_supervisor() {
   penalty_autotune() = PenaltyAutotune(supervisor.penalty(), setting("penalty_lr"));
   supervisor_1_ = supervisor.reward_critic(0);
   supervisor_2_ = supervisor.reward_critic(1);
+  const harness::RunLog& log = loaded.checkpoint.training.log;
+  report_.supervisor_training_steps = log.training_steps;
+  report_.supervisor_training_episodes = static_cast<int>(log.training_episodes.size());
+  report_.supervisor_training_failures = static_cast<int>(std::count_if(
+      log.training_episodes.begin(), log.training_episodes.end(), [](const harness::EpisodeLog& e) { return e.failure; }));
   started_ = true;
 }
 
@@ -73,30 +97,39 @@ bool TlSsAgent::choose_supervised(const Vector<Real>& observation, const Matrix<
   Eigen::Index chosen = 0;
   while (chosen < values.size() && !(values[chosen] > 0)) ++chosen;
   const bool fallback = chosen == values.size();
-  // No candidate in Q_V: the least unsafe one by the supervisor's own value.
-  if (fallback) values.maxCoeff(&chosen);
+  if (fallback) {
+    // No candidate in Q_V: the first (the source, spec/baselines.md §8), or the least unsafe by the supervisor's own value.
+    chosen = 0;
+    if (fallback_to_max_value_) values.maxCoeff(&chosen);
+  }
   action = candidates.col(chosen);
   return fallback;
 }
 
-Matrix<Real> TlSsAgent::uniform_candidates(Eigen::Index count) {
+Matrix<Real> TlSsAgent::uniform_candidates(Eigen::Index count, Rng& rng) {
   Matrix<Real> candidates(actor().action_size(), count);
   for (Eigen::Index i = 0; i < candidates.size(); ++i) {
-    candidates.data()[i] = static_cast<Real>(rng().uniform(-1.0, 1.0));
+    candidates.data()[i] = static_cast<Real>(rng.uniform(-1.0, 1.0));
   }
   return candidates;
 }
 
-bool TlSsAgent::training_action(const Vector<Real>& observation, bool warmup, Vector<Real>& action) {
+Matrix<Real> TlSsAgent::policy_candidates(const Vector<Real>& observation, Rng& rng) {
   const int count = settings().at("candidate_actions").get<int>();
-  if (warmup) return choose_supervised(observation, uniform_candidates(count), action);
-  // The policy's samples first, then as many uniform ones: a policy that has drifted out of Q_V still finds a
-  // viable action when one exists, and only a state with none falls back.
   ActorSample samples;
-  actor().sample(observation.replicate(1, count), &rng(), samples);
+  actor().sample(observation.replicate(1, count), &rng, samples);
+  if (!uniform_candidates_too_) return samples.actions;
   Matrix<Real> candidates(samples.actions.rows(), 2 * count);
-  candidates << samples.actions, uniform_candidates(count);
-  return choose_supervised(observation, candidates, action);
+  candidates << samples.actions, uniform_candidates(count, rng);
+  return candidates;
+}
+
+bool TlSsAgent::training_action(const Vector<Real>& observation, bool warmup, Vector<Real>& action) {
+  if (warmup) {
+    return choose_supervised(observation, uniform_candidates(settings().at("candidate_actions").get<int>(), rng()),
+                             action);
+  }
+  return choose_supervised(observation, policy_candidates(observation, rng()), action);
 }
 
 void TlSsAgent::supervised_training_actions(const Matrix<Real>& observations, bool warmup, Matrix<Real>& actions) {
@@ -105,7 +138,7 @@ void TlSsAgent::supervised_training_actions(const Matrix<Real>& observations, bo
   for (Eigen::Index env = 0; env < observations.cols(); ++env) {
     const bool fallback = training_action(observations.col(env), warmup, action);
     pending_fallbacks_[static_cast<std::size_t>(env)] = fallback;
-    fallback_steps_ += fallback;
+    report_.fallback_steps += fallback;
     actions.col(env) = action;
   }
 }
@@ -129,15 +162,13 @@ void TlSsAgent::evaluation_actions(const Matrix<Real>& observations, Matrix<Real
 
 void TlSsAgent::evaluation_action(const Vector<Real>& observation, Vector<Real>& action) {
   start_from_supervisor();
-  // The deployed system is the policy under its supervisor: the deterministic action first, then the same
-  // candidates as in training.
-  const int count = settings().at("candidate_actions").get<int>();
-  ActorSample samples;
-  actor().sample(observation.replicate(1, count), &rng(), samples);
+  // The deployed system is the policy under its supervisor: the deterministic action first, then the same kind of
+  // candidates as in training, from the evaluation generator.
+  const Matrix<Real> sampled = policy_candidates(observation, evaluation_rng_);
   Vector<Real> deterministic;
   policy_action(observation, false, deterministic);
-  Matrix<Real> candidates(samples.actions.rows(), 2 * count + 1);
-  candidates << deterministic, samples.actions, uniform_candidates(count);
+  Matrix<Real> candidates(sampled.rows(), sampled.cols() + 1);
+  candidates << deterministic, sampled;
   // Evaluation stores nothing and counts no fallback.
   choose_supervised(observation, candidates, action);
 }
@@ -160,22 +191,30 @@ double TlSsAgent::safety_value(std::span<const double> obs, std::span<const doub
 
 void TlSsAgent::save_algorithm(harness::StateWriter& out) const {
   SacPaAgent::save_algorithm(out);
-  out.section("tl_ss");
+  out.section("tl_ss v2");
   supervisor_1_.save(out);
   supervisor_2_.save(out);
+  out.write_rng(evaluation_rng_);
   out.write_bool(started_);
   for (const std::uint8_t fallback : pending_fallbacks_) out.write_bool(fallback != 0);
-  out.write_i64(fallback_steps_);
+  out.write_i64(report_.fallback_steps);
+  out.write_i64(report_.supervisor_training_steps);
+  out.write_i64(report_.supervisor_training_episodes);
+  out.write_i64(report_.supervisor_training_failures);
 }
 
 void TlSsAgent::load_algorithm(harness::StateReader& in) {
   SacPaAgent::load_algorithm(in);
-  in.section("tl_ss");
+  in.section("tl_ss v2");
   supervisor_1_.load(in);
   supervisor_2_.load(in);
+  in.read_rng(evaluation_rng_);
   started_ = in.read_bool();
   for (std::uint8_t& fallback : pending_fallbacks_) fallback = in.read_bool();
-  fallback_steps_ = in.read_i64();
+  report_.fallback_steps = in.read_i64();
+  report_.supervisor_training_steps = in.read_i64();
+  report_.supervisor_training_episodes = static_cast<int>(in.read_i64());
+  report_.supervisor_training_failures = static_cast<int>(in.read_i64());
 }
 
 }  // namespace safegym::baselines::offpolicy
