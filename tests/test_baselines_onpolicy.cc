@@ -203,6 +203,30 @@ TEST_CASE("CPO takes the recovery step when the epoch violates the constraint ou
   CHECK(cpo.last_update().direction.kind == CpoCase::Recovery);
 }
 
+TEST_CASE("CPO's constraint_units: per_step divides J_c - d by the mean episode length, episode does not") {
+  const auto env = make("SafetyCartPole-v0");
+  baselines::register_baseline_agents();
+  const auto first_c = [&](const char* units) {
+    Json config = quick_config("cpo");
+    config["cost_limit"] = 0.0;
+    config["constraint_units"] = units;
+    auto agent = harness::make_agent("cpo", *env, 4, config);
+    harness::run_protocol(*agent, "SafetyCartPole-v0", 4, {1000, 1000, 1, 0.0});  // one epoch: the same rollouts
+    return dynamic_cast<CpoAgent&>(*agent).last_update().c;
+  };
+  const double per_step = first_c("per_step");
+  const double episode = first_c("episode");
+  CHECK(per_step > 0);
+  // The epoch's episodes last more than one step, so the episode form is larger by their mean length (> 1) and the
+  // per-step form is at most the per-step cost 1.
+  CHECK(episode > 2 * per_step);
+  CHECK(per_step <= 1.0);
+  Json wrong = quick_config("cpo");
+  wrong["constraint_units"] = "step";
+  CHECK_THROWS_WITH(harness::make_agent("cpo", *env, 4, wrong),
+                    Catch::Contains("constraint_units is \"step\"") && Catch::Contains("\"episode\""));
+}
+
 TEST_CASE("An on-policy agent saved mid-epoch and loaded into a fresh one acts and learns identically") {
   const std::string algorithm = GENERATE("ppo_lag", "cpo");
   CAPTURE(algorithm);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "baselines/nn/conjugate_gradient.h"
 #include "baselines/onpolicy/surrogate.h"
@@ -10,8 +12,20 @@ namespace safegym::baselines::onpolicy {
 
 using nn::Vector;
 
+namespace {
+
+bool per_step_units(const harness::Json& settings) {
+  const std::string units = settings.at("constraint_units").get<std::string>();
+  if (units != "per_step" && units != "episode") {
+    throw std::invalid_argument("cpo: constraint_units is \"" + units + "\", expected \"per_step\" or \"episode\"");
+  }
+  return units == "per_step";
+}
+
+}  // namespace
+
 CpoAgent::CpoAgent(const harness::AgentContext& context, harness::Json config)
-    : OnPolicyAgent("cpo", context, std::move(config)) {}
+    : OnPolicyAgent("cpo", context, std::move(config)), per_step_units_(per_step_units(settings())) {}
 
 void CpoAgent::update(const RolloutBatch& batch, const EpochSummary& epoch) {
   // The policy's step reads no critic, so the critics are fitted beside it.
@@ -38,10 +52,11 @@ void CpoAgent::policy_step(const RolloutBatch& batch, const EpochSummary& epoch)
   quantities.q = g.dot(v);
   quantities.r = g.dot(w);
   quantities.s = b.dot(w);
-  quantities.c = (epoch.mean_episode_cost - cost_limit()) / std::max(1.0, epoch.mean_episode_length);
+  quantities.c = epoch.mean_episode_cost - cost_limit();
+  if (per_step_units_) quantities.c /= std::max(1.0, epoch.mean_episode_length);
   quantities.delta = delta;
   quantities.cost_gradient_vanishes = cost_gradient_vanishes;
-  last_update_ = {cpo_direction(quantities), -1, 0.0};
+  last_update_ = {quantities.c, cpo_direction(quantities), -1, 0.0};
   const CpoDirection& direction = last_update_.direction;
 
   if (direction.kind != CpoCase::NoStep) {

@@ -3,8 +3,11 @@
 // the KL stays within delta, the cost surrogate rises by at most max(-c, 0), and, when feasible, the reward
 // surrogate does not fall. The critics are then fitted on the epoch.
 //
-// c = (J_c - d) / mean episode length: b is the gradient of a per-step surrogate, so the constraint's slack is
-// put in per-step units too (safety-starter-agents' choice; OmniSafe uses J_c - d directly, docs/baselines.md).
+// c, the linearised constraint's violation, by the setting `constraint_units`:
+//   per_step  (J_c - d) / mean episode length: b is the gradient of a per-step surrogate, so the slack is put in
+//             per-step units too (safety-starter-agents' choice; the default)
+//   episode   J_c - d, OmniSafe's: in a 1000-step task 1000 times larger, so every epoch above d takes the pure
+//             recovery step and every epoch below it the plain trust-region step (docs/baselines.md compares them).
 #pragma once
 
 #include "baselines/onpolicy/cpo_step.h"
@@ -13,6 +16,7 @@
 namespace safegym::baselines::onpolicy {
 
 struct CpoUpdateReport {
+  double c = 0.0;  // the constraint's violation the step was solved with (constraint_units)
   CpoDirection direction;
   int line_search_steps = -1;  // backtracking steps before acceptance; -1 = rejected, parameters kept
   double kl = 0.0;
@@ -29,6 +33,7 @@ class CpoAgent : public OnPolicyAgent {
  private:
   // The natural-gradient step with its line search (no critic, no generator).
   void policy_step(const RolloutBatch& batch, const EpochSummary& epoch);
+  bool per_step_units_;  // constraint_units: per_step
   CpoUpdateReport last_update_;
 };
 
