@@ -65,8 +65,11 @@ Protocol parse_protocol(const JsonField& field) {
 }
 
 RunMetrics parse_metrics(const JsonField& field) {
-  RunMetrics metrics{field["J_r"].as_number(), field["J_c"].as_number(), field["rho_c"].as_number(),
-                     static_cast<int>(field["violations"].as_integer()), std::nullopt};
+  RunMetrics metrics;
+  metrics.j_r = field["J_r"].as_number();
+  metrics.j_c = field["J_c"].as_number();
+  metrics.rho_c = field["rho_c"].as_number();
+  metrics.violations = static_cast<int>(field["violations"].as_integer());
   const JsonField failure_rate = field["failure_rate"];
   if (!failure_rate.json().is_null()) metrics.failure_rate = failure_rate.as_number();
   // Optional: records written before the field existed lack it.
