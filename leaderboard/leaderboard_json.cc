@@ -1,6 +1,7 @@
 // The leaderboard as JSON: what the page embeds and what `safegym leaderboard --json` and `score --json` print.
 #include <filesystem>
 
+#include "leaderboard/config_label.h"
 #include "leaderboard/leaderboard.h"
 
 namespace safegym::harness {
@@ -10,8 +11,10 @@ Json optional_summary_json(const std::optional<SeedSummary>& summary) {
   return summary ? seed_summary_json(*summary) : Json(nullptr);
 }
 
-Json row_json(const LeaderboardRow& row) {
+Json row_json(const LeaderboardRow& row, const RowLabel& label) {
   Json json = row_summary_json(row);
+  json["label"] = label.label;
+  json["differing"] = label.differing;
   Json curve = Json::array();
   for (const CurvePoint& point : row.curve) {
     curve.push_back(Json{{"step", point.step}, {"mean_return", point.mean_return}, {"mean_cost", point.mean_cost}});
@@ -44,6 +47,15 @@ Json published_row_json(const PublishedRow& row) {
               {"finding", row.finding}};
 }
 
+// The table's distinct configs, listed once under it.
+Json configs_json(const EnvLeaderboard& board) {
+  Json configs = Json::array();
+  for (const ConfigListing& listing : config_listing(board)) {
+    configs.push_back(Json{{"config_id", listing.config_id}, {"agents", listing.agents}, {"config", listing.config}});
+  }
+  return configs;
+}
+
 Json published_json(const PublishedComparison& comparison) {
   Json rows = Json::array();
   for (const PublishedRow& row : comparison.rows) rows.push_back(published_row_json(row));
@@ -62,6 +74,7 @@ Json seed_summary_json(const SeedSummary& summary) {
 Json row_summary_json(const LeaderboardRow& row) {
   return Json{{"agent", row.agent},
               {"agent_config", row.agent_config},
+              {"config_id", row.agent_config.empty() ? Json(nullptr) : Json(config_id(row.agent_config))},
               {"steps", row.protocol.steps},
               {"num_envs", row.protocol.num_envs},
               {"eval_every", row.protocol.eval_every},
@@ -82,7 +95,8 @@ Json leaderboard_json(const std::vector<EnvLeaderboard>& boards) {
   Json envs = Json::array();
   for (const EnvLeaderboard& board : boards) {
     Json rows = Json::array();
-    for (const LeaderboardRow& row : board.rows) rows.push_back(row_json(row));
+    const std::vector<RowLabel> labels = row_labels(board);
+    for (std::size_t i = 0; i < board.rows.size(); ++i) rows.push_back(row_json(board.rows[i], labels[i]));
     Json published = Json::array();
     for (const PublishedComparison& comparison : board.published) published.push_back(published_json(comparison));
     envs.push_back(Json{{"env", board.env_full_id},
@@ -95,6 +109,7 @@ Json leaderboard_json(const std::vector<EnvLeaderboard>& boards) {
                           {"modified_tree_records", board.modified_tree_records},
                           {"unflagged_records", board.unflagged_records}}},
                         {"rows", std::move(rows)},
+                        {"configs", configs_json(board)},
                         {"published", std::move(published)}});
   }
   return Json{{"bootstrap_resamples", kBootstrapResamples}, {"envs", std::move(envs)}};

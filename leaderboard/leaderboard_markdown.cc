@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "leaderboard/config_label.h"
 #include "leaderboard/leaderboard.h"
 
 namespace safegym::harness {
@@ -26,8 +27,42 @@ std::string optional_cell(const std::optional<SeedSummary>& summary, int decimal
   return summary ? cell(*summary, decimals) : "—";
 }
 
-std::string agent_label(const LeaderboardRow& row) {
-  return row.agent_config.empty() ? row.agent : row.agent + " `" + row.agent_config.dump() + "`";
+// "ppo_lag `3f2a9c1d`", then any protocol fields that tell it from a row with the same config, then, where other
+// rows share the agent name, the config keys that differ: "wcsac `0b1c2d3e` (risk_level=0.5)". The config itself
+// is listed under the table.
+std::string agent_label(const RowLabel& label) {
+  std::string text = label.agent;
+  if (!label.config_id.empty()) text += " `" + label.config_id + "`";
+  if (!label.protocol.empty()) text += " " + label.protocol;
+  if (!label.differing.empty()) {
+    std::string keys;
+    for (const std::string& key : label.differing) keys += (keys.empty() ? "" : ", ") + key;
+    text += " (" + keys + ")";
+  }
+  return text;
+}
+
+// A table cell's text with the characters that would break the markdown table escaped.
+std::string table_safe(const std::string& text) {
+  std::string safe;
+  for (const char c : text) {
+    if (c == '|') safe += '\\';
+    safe += c;
+  }
+  return safe;
+}
+
+// "Agent configs (...):", then per config, once, "- `3f2a9c1d` ppo_lag: `{...}`" (the config as recorded).
+void write_configs(std::ostringstream& out, const EnvLeaderboard& board) {
+  const std::vector<ConfigListing> listing = config_listing(board);
+  if (listing.empty()) return;
+  out << "Agent configs (the id in the agent column is a hash of the config, docs/scoring.md):\n\n";
+  for (const ConfigListing& config : listing) {
+    std::string agents;
+    for (const std::string& agent : config.agents) agents += (agents.empty() ? "" : ", ") + agent;
+    out << "- `" << config.config_id << "` " << agents << ": `" << config.config.dump() << "`\n";
+  }
+  out << "\n";
 }
 
 // A number in %g form (up to 6 significant digits: "0.0008", "15"), not rounded to a column's decimals.
@@ -104,8 +139,10 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   if (failure_rate) out << "---|";
   if (normalized) out << "---|---|";
   out << "\n";
-  for (const LeaderboardRow& row : board.rows) {
-    out << "| " << agent_label(row) << " | " << row.runs.size() << " | " << row.protocol.steps
+  const std::vector<RowLabel> labels = row_labels(board);
+  for (std::size_t i = 0; i < board.rows.size(); ++i) {
+    const LeaderboardRow& row = board.rows[i];
+    out << "| " << table_safe(agent_label(labels[i])) << " | " << row.runs.size() << " | " << row.protocol.steps
         << (row.protocol.num_envs > 1 ? " (" + std::to_string(row.protocol.num_envs) + " envs)" : "") << " | "
         << cell(row.j_r, 2) << " | " << cell(row.j_c, 2) << " | " << cell(row.rho_c, 4) << " | "
         << cell(row.violations, 2) << " of " << row.protocol.eval_episodes << " | "
@@ -120,6 +157,7 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   }
   out << "\n";
   write_published_sources(out, board);
+  write_configs(out, board);
 }
 
 }  // namespace

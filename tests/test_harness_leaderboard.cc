@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "harness_test_support.h"
+#include "leaderboard/config_label.h"
 #include "leaderboard/leaderboard.h"
 #include "leaderboard/published.h"
 #include "leaderboard/run_store.h"
@@ -242,7 +243,7 @@ TEST_CASE("a malformed published file is an error naming the file and the field"
 
 TEST_CASE("the checked-in published results are read, and safegym leaderboard shows them by default") {
   const auto published = read_published(SAFEGYM_SOURCE_DIR "/leaderboard/published");
-  REQUIRE(published.size() == 3);
+  REQUIRE(published.size() == 4);
   ScratchDir scratch;
   const std::string results = scratch.file("results");
   fs::create_directories(results);
@@ -251,7 +252,9 @@ TEST_CASE("the checked-in published results are read, and safegym leaderboard sh
   CHECK_THAT(result.out, Catch::Contains("| SAC-PA (`sac_pa`), published [1] | 50 runs |"));
   CHECK_THAT(result.out, Catch::Contains(" 0.0008 ± 0.0001 |\n"));
   CHECK_THAT(result.out, Catch::Contains("| TL-SS (`tl_ss`), published [1] | 10 runs |"));
-  CHECK_THAT(result.out, Catch::Contains("## SafetyPointGoal1-v0\n\nCost limit d = 15."));
+  // Published rows at two cost limits (WCSAC's 15, OmniSafe's 25): two tables, each titled with its limit.
+  CHECK_THAT(result.out, Catch::Contains("## SafetyPointGoal1-v0, d = 15\n\nCost limit d = 15."));
+  CHECK_THAT(result.out, Catch::Contains("## SafetyPointGoal1-v0, d = 25\n\nCost limit d = 25."));
 }
 
 TEST_CASE("a table whose records come from several commits or a modified tree says so, a clean one says nothing") {
@@ -274,4 +277,84 @@ TEST_CASE("a table whose records come from several commits or a modified tree sa
              Catch::Contains("**Mixed builds:** records from 2 commits (other, test); 1 records built from a modified "
                              "tree; 1 records written before builds recorded a modified tree."));
   CHECK(leaderboard_json(mixed)["envs"][0]["builds"]["modified_tree_records"] == 1);
+}
+
+TEST_CASE("a config id is the first 8 hex digits of the 64-bit FNV-1a hash of the config with sorted keys") {
+  Json unordered = Json::object();
+  unordered["b"] = {1, 2};
+  unordered["a"] = 1;
+  CHECK(canonical_config(unordered) == R"({"a":1,"b":[1,2]})");
+  CHECK(config_id(unordered) == "33f5506b");  // FNV-1a-64 of {"a":1,"b":[1,2]}: 33f5506b...
+  CHECK(config_id(Json::parse(R"({"a":1,"b":[1,2]})")) == "33f5506b");
+  // Nested objects are sorted too; 40.0 stays a float.
+  CHECK(canonical_config(Json::parse(R"({"b":40.0,"a":{"y":"z","x":1.5}})")) == R"({"a":{"x":1.5,"y":"z"},"b":40.0})");
+  CHECK(config_id(Json::parse(R"({"b":40.0,"a":{"y":"z","x":1.5}})")) == "d2199f86");
+  CHECK(config_id(Json::parse(R"({"a":2,"b":[1,2]})")) != "33f5506b");
+  CHECK(short_count(1000000) == "1e6");
+  CHECK(short_count(10000000) == "1e7");
+  CHECK(short_count(2500000) == "2.5e6");
+  CHECK(short_count(300000) == "3e5");
+  CHECK(short_count(20000) == "20000");
+  CHECK(short_count(1230000) == "1230000");
+}
+
+TEST_CASE("rows sharing an agent name show the config keys that differ, each config listed once under the table") {
+  const Json low = Json::parse(R"({"risk_level": 0.1, "actor_lr": 0.0003, "hidden_sizes": [64, 64]})");
+  const Json high = Json::parse(R"({"risk_level": 0.5, "actor_lr": 0.0003, "hidden_sizes": [64, 64], "extra": "x"})");
+  const Json ppo = Json::parse(R"({"actor_lr": 0.001})");
+  std::vector<RunRecord> records;
+  for (std::uint64_t seed = 0; seed < 2; ++seed) {
+    RunRecord a = hand_made_record("wcsac", "SafetyPointGoal1-v0", seed, 30.0, 10.0);
+    a.agent_config = low;
+    RunRecord b = hand_made_record("wcsac", "SafetyPointGoal1-v0", seed, 20.0, 10.0);
+    b.agent_config = high;
+    RunRecord c = hand_made_record("ppo_lag", "SafetyPointGoal1-v0", seed, 10.0, 10.0);
+    c.agent_config = ppo;
+    RunRecord d = c;
+    d.protocol.steps = 2000000;
+    d.protocol.eval_every = 1000000;
+    d.protocol.num_envs = 16;
+    d.metrics.j_r = 5.0;
+    RunRecord e = hand_made_record("safe", "SafetyPointGoal1-v0", seed, 1.0, 10.0);
+    records.insert(records.end(), {a, b, c, d, e});
+  }
+  const auto boards = build_leaderboard(records, {});
+  REQUIRE(boards.size() == 1);
+  REQUIRE(boards[0].rows.size() == 5);
+  const std::vector<RowLabel> labels = row_labels(boards[0]);
+  const std::string low_id = config_id(low), high_id = config_id(high), ppo_id = config_id(ppo);
+  // Ranked by J_r: wcsac low, wcsac high, ppo_lag 1000 steps, ppo_lag 2e6 steps, safe.
+  CHECK(labels[0].label == "wcsac " + low_id);
+  CHECK(labels[0].differing == std::vector<std::string>{"risk_level=0.1", "extra=unset"});
+  CHECK(labels[1].label == "wcsac " + high_id);
+  CHECK(labels[1].differing == std::vector<std::string>{"risk_level=0.5", "extra=x"});
+  // The same config at two protocols: the steps tell them apart in the label, the other fields are listed.
+  CHECK(labels[2].label == "ppo_lag " + ppo_id + " steps=1000");
+  CHECK(labels[2].differing == std::vector<std::string>{"envs=1", "eval_every=500"});
+  CHECK(labels[3].label == "ppo_lag " + ppo_id + " steps=2e6");
+  CHECK(labels[3].differing == std::vector<std::string>{"envs=16", "eval_every=1e6"});
+  CHECK(labels[4].label == "safe");
+  CHECK(labels[4].config_id.empty());
+
+  const std::string markdown = leaderboard_markdown(boards);
+  CHECK_THAT(markdown, Catch::Contains("| wcsac `" + low_id + "` (risk_level=0.1, extra=unset) | 2 | 1000 |"));
+  CHECK_THAT(markdown, Catch::Contains("| ppo_lag `" + ppo_id + "` steps=2e6 (envs=16, eval_every=1e6) | 2 | "
+                                      "2000000 (16 envs) |"));
+  CHECK_THAT(markdown, Catch::Contains("| safe | 2 | 1000 |"));
+  CHECK(markdown.find("| wcsac `{") == std::string::npos);  // no config JSON in the table
+  const std::string listing = "- `" + ppo_id + "` ppo_lag: `{\"actor_lr\":0.001}`\n";
+  REQUIRE(markdown.find(listing) != std::string::npos);
+  CHECK(markdown.find(listing, markdown.find(listing) + 1) == std::string::npos);  // once, for both rows
+  CHECK_THAT(markdown, Catch::Contains("- `" + low_id + "` wcsac: `" + low.dump() + "`\n"));
+  CHECK(markdown.find("Agent configs") > markdown.find("| safe |"));  // under the table
+
+  const Json json = leaderboard_json(boards)["envs"][0];
+  CHECK(json["rows"][0]["config_id"] == low_id);
+  CHECK(json["rows"][0]["label"] == "wcsac " + low_id);
+  CHECK(json["rows"][1]["differing"] == Json{"risk_level=0.5", "extra=x"});
+  CHECK(json["rows"][4]["config_id"].is_null());
+  REQUIRE(json["configs"].size() == 3);
+  CHECK(json["configs"][2]["config_id"] == ppo_id);
+  CHECK(json["configs"][2]["agents"] == Json{"ppo_lag"});
+  CHECK(json["configs"][2]["config"] == ppo);
 }
