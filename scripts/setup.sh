@@ -21,6 +21,7 @@ packages=(
   libeigen3-dev                # baselines/: the agents' neural networks
   libyaml-cpp-dev              # baselines/configs/: agent hyperparameters
   python3-dev pybind11-dev python3-numpy python3-pytest  # python/: the `import safegym` module and its tests
+  chromium fonts-dejavu-core   # test_leaderboard_browser: the leaderboard page in headless Chromium
 )
 
 missing=()
