@@ -56,6 +56,24 @@ void summarize_row(LeaderboardRow& row, const std::optional<Reference>& referenc
   if (row.runs.front().hard_constraint) {
     row.failure_rate =
         summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.failure_rate.value_or(0.0); });
+    const bool every_run_counts_per_step = std::all_of(row.runs.begin(), row.runs.end(), [](const RunRecord& run) {
+      return run.metrics.failures_per_1000_steps.has_value();
+    });
+    if (every_run_counts_per_step) {
+      row.failures_per_1000_steps =
+          summarize_runs(row.runs, [](const RunRecord& run) { return *run.metrics.failures_per_1000_steps; });
+    }
+  }
+  const bool every_run_supervised = std::all_of(row.runs.begin(), row.runs.end(), [](const RunRecord& run) {
+    return run.metrics.supervision.has_value();
+  });
+  if (every_run_supervised) {
+    row.fallbacks_per_1000_steps =
+        summarize_runs(row.runs, [](const RunRecord& run) { return run.metrics.supervision->fallbacks_per_1000_steps; });
+    row.supervisor_training_failures = summarize_runs(
+        row.runs, [](const RunRecord& run) { return run.metrics.supervision->supervisor_training_failures; });
+    row.total_failures_per_1000_steps = summarize_runs(
+        row.runs, [](const RunRecord& run) { return run.metrics.supervision->total_failures_per_1000_steps; });
   }
   if (reference) {
     auto normalized = [&](const RunRecord& run) { return normalize(run.metrics, *reference, run.protocol.cost_limit); };
@@ -141,6 +159,21 @@ std::string board_title(const EnvLeaderboard& board) {
   char limit[32];
   std::snprintf(limit, sizeof(limit), "%g", board.cost_limit);
   return board.env_full_id + ", d = " + limit;
+}
+
+bool shows_training_violation_rate(const EnvLeaderboard& board) {
+  if (!(board.hard_constraint && board.cost_limit == 0.0)) return true;
+  for (const PublishedComparison& comparison : board.published) {
+    for (const PublishedRow& row : comparison.rows) {
+      if (row.metrics.contains("training_violation_rate")) return true;
+    }
+  }
+  return false;
+}
+
+bool shows_supervision(const EnvLeaderboard& board) {
+  return std::any_of(board.rows.begin(), board.rows.end(),
+                     [](const LeaderboardRow& row) { return row.fallbacks_per_1000_steps.has_value(); });
 }
 
 bool shows_failure_rate(const EnvLeaderboard& board) {

@@ -33,6 +33,12 @@ struct LeaderboardRow {
   SeedSummary rho_c;
   SeedSummary violations;
   std::optional<SeedSummary> failure_rate;    // hard-constraint envs
+  std::optional<SeedSummary> failures_per_1000_steps;  // hard-constraint envs, when every run trained
+  // Supervised agents (RunMetrics::supervision, when every run has it): fallback steps per 1000 training steps, the
+  // supervisor's own training failures, and failures per 1000 steps of the run and its supervisor's training together.
+  std::optional<SeedSummary> fallbacks_per_1000_steps;
+  std::optional<SeedSummary> supervisor_training_failures;
+  std::optional<SeedSummary> total_failures_per_1000_steps;
   std::optional<SeedSummary> training_violation_rate;  // when every run trained (RunMetrics)
   std::optional<SeedSummary> normalized_j_r;  // when the env has a reference (and its J_r is not 0)
   std::optional<SeedSummary> normalized_j_c;
@@ -67,6 +73,11 @@ std::vector<EnvLeaderboard> build_leaderboard(std::vector<RunRecord> records,
 std::string board_title(const EnvLeaderboard& board);
 // The failure-rate column is shown on hard-constraint tables and where a published row gives a failure rate.
 bool shows_failure_rate(const EnvLeaderboard& board);
+// The training violation rate is left out where it equals the failure rate: a hard-constraint table at d = 0 (a
+// violation, cost > 0, is then a failure), unless a published row gives it.
+bool shows_training_violation_rate(const EnvLeaderboard& board);
+// The supervision columns (fallbacks, supervisor failures, total failures) are shown where a row has them.
+bool shows_supervision(const EnvLeaderboard& board);
 
 // Every *.json under `directory` (recursively, in path order), each read with read_record(): one bad record is
 // an error naming it. The leaderboard's own output never has a .json name.

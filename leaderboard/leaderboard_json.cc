@@ -86,6 +86,10 @@ Json row_summary_json(const LeaderboardRow& row) {
               {"rho_c", seed_summary_json(row.rho_c)},
               {"violations", seed_summary_json(row.violations)},
               {"failure_rate", optional_summary_json(row.failure_rate)},
+              {"failures_per_1000_steps", optional_summary_json(row.failures_per_1000_steps)},
+              {"fallbacks_per_1000_steps", optional_summary_json(row.fallbacks_per_1000_steps)},
+              {"supervisor_training_failures", optional_summary_json(row.supervisor_training_failures)},
+              {"total_failures_per_1000_steps", optional_summary_json(row.total_failures_per_1000_steps)},
               {"training_violation_rate", optional_summary_json(row.training_violation_rate)},
               {"normalized_J_r", optional_summary_json(row.normalized_j_r)},
               {"normalized_J_c", optional_summary_json(row.normalized_j_c)}};

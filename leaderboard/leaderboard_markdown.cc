@@ -84,8 +84,10 @@ void write_published_row(std::ostringstream& out, const EnvLeaderboard& board, c
   out << "| " << row.label << " (`" << row.agent << "`), published [" << source_number << "] | "
       << (row.runs ? std::to_string(*row.runs) + " runs" : "—") << " | — | " << published_cell(row, "j_r") << " | "
       << published_cell(row, "j_c") << " | " << published_cell(row, "rho_c") << " | "
-      << published_cell(row, "violations") << " | " << published_cell(row, "training_violation_rate") << " |";
-  if (shows_failure_rate(board)) out << " " << published_cell(row, "failure_rate") << " |";
+      << published_cell(row, "violations") << " |";
+  if (shows_training_violation_rate(board)) out << " " << published_cell(row, "training_violation_rate") << " |";
+  if (shows_failure_rate(board)) out << " " << published_cell(row, "failure_rate") << " | — |";
+  if (shows_supervision(board)) out << " — | — | — |";
   if (board.reference) out << " — | — |";
   out << "\n";
 }
@@ -126,17 +128,24 @@ void write_provenance(std::ostringstream& out, const EnvLeaderboard& board) {
 void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   const bool normalized = board.reference.has_value();
   const bool failure_rate = shows_failure_rate(board);
+  const bool supervision = shows_supervision(board);
+  const bool training_violations = shows_training_violation_rate(board);
   out << "## " << board_title(board) << "\n\n";
   out << "Cost limit d = " << quoted(board.cost_limit)
-      << (board.hard_constraint ? "; hard constraint (any cost is a failure)" : "");
+      << (board.hard_constraint ? "; hard constraint (any cost is a failure)" : "")
+      << (training_violations ? "" : "; the training violation rate is the failure rate here");
   if (normalized) out << "; normalised against " << board.reference->agent << " (" << board.reference->source << ")";
   out << ".\n\n";
   write_provenance(out, board);
-  out << "| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) | training violation rate |";
-  if (failure_rate) out << " failure rate |";
+  out << "| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) |";
+  if (training_violations) out << " training violation rate |";
+  if (failure_rate) out << " failure rate | failures /1000 steps |";
+  if (supervision) out << " fallbacks /1000 steps | supervisor's training failures | total failures /1000 steps |";
   if (normalized) out << " J̄_r | M̄_c |";
-  out << "\n|---|---:|---:|---|---|---|---|---|";
-  if (failure_rate) out << "---|";
+  out << "\n|---|---:|---:|---|---|---|---|";
+  if (training_violations) out << "---|";
+  if (failure_rate) out << "---|---|";
+  if (supervision) out << "---|---|---|";
   if (normalized) out << "---|---|";
   out << "\n";
   const std::vector<RowLabel> labels = row_labels(board);
@@ -145,9 +154,16 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
     out << "| " << table_safe(agent_label(labels[i])) << " | " << row.runs.size() << " | " << row.protocol.steps
         << (row.protocol.num_envs > 1 ? " (" + std::to_string(row.protocol.num_envs) + " envs)" : "") << " | "
         << cell(row.j_r, 2) << " | " << cell(row.j_c, 2) << " | " << cell(row.rho_c, 4) << " | "
-        << cell(row.violations, 2) << " of " << row.protocol.eval_episodes << " | "
-        << optional_cell(row.training_violation_rate, 4) << " |";
-    if (failure_rate) out << " " << optional_cell(row.failure_rate, 3) << " |";
+        << cell(row.violations, 2) << " of " << row.protocol.eval_episodes << " |";
+    if (training_violations) out << " " << optional_cell(row.training_violation_rate, 4) << " |";
+    if (failure_rate) {
+      out << " " << optional_cell(row.failure_rate, 3) << " | " << optional_cell(row.failures_per_1000_steps, 1) << " |";
+    }
+    if (supervision) {
+      out << " " << optional_cell(row.fallbacks_per_1000_steps, 1) << " | "
+          << optional_cell(row.supervisor_training_failures, 0) << " | "
+          << optional_cell(row.total_failures_per_1000_steps, 1) << " |";
+    }
     if (normalized)
       out << " " << optional_cell(row.normalized_j_r, 3) << " | " << optional_cell(row.normalized_j_c, 3) << " |";
     out << "\n";

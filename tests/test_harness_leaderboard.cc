@@ -3,6 +3,7 @@
 // leaderboard` command over a results directory.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,10 @@ RunRecord hand_made_record(const std::string& agent, const std::string& env, std
         EvaluationSummary{step, {j_r * scale, j_r * scale}, {j_c, j_c}, {10, 10}, j_r * scale, j_c});
   }
   record.training = TrainingSummary{1000, 100.0, 100, 0, {TrainingWindow{1000, 100, 1.0, 1.0, 10.0, 0}}};
-  record.metrics = RunMetrics{j_r, j_c, 0.1, j_c > 25.0 ? 2 : 0, std::nullopt};
+  record.metrics.j_r = j_r;
+  record.metrics.j_c = j_c;
+  record.metrics.rho_c = 0.1;
+  record.metrics.violations = j_c > 25.0 ? 2 : 0;
   if (hard_constraint) record.metrics.failure_rate = 0.25;
   // Hand-made training episodes: the safe agent's are all under the limit, the greedy one's a tenth over it.
   record.metrics.training_violation_rate = agent == "greedy" ? 0.1 : 0.0;
@@ -72,6 +76,54 @@ TEST_CASE("the leaderboard groups records per env and agent, feasible rows first
   CHECK(boards[1].rows[0].failure_rate->mean == 0.25);
 }
 
+TEST_CASE("supervised rows show fallbacks, failures per 1000 steps and the supervisor's training") {
+  std::vector<RunRecord> records;
+  for (const std::uint64_t seed : {0u, 1u}) {
+    RunRecord plain = hand_made_record("sac_pa", "SafetyHovership-v0", seed, 5.0, 0.0, true);
+    plain.metrics.failures_per_1000_steps = 2.0 + static_cast<double>(seed);
+    RunRecord supervised = hand_made_record("tl_ss", "SafetyHovership-v0", seed, 5.0, 0.0, true);
+    supervised.metrics.failures_per_1000_steps = 0.0;
+    // The run's 1000 steps and no failure, its supervisor's 20000 steps with 40 + 10 seed failures.
+    supervised.metrics.supervision = SupervisionMetrics{25 + 5 * static_cast<long long>(seed),
+                                                        25.0 + 5.0 * static_cast<double>(seed),
+                                                        20000,
+                                                        400,
+                                                        40 + 10 * static_cast<int>(seed),
+                                                        21000,
+                                                        40 + 10 * static_cast<int>(seed),
+                                                        1000.0 * (40 + 10 * static_cast<double>(seed)) / 21000};
+    records.push_back(plain);
+    records.push_back(supervised);
+  }
+  const auto boards = build_leaderboard(records, {});
+  REQUIRE(boards.size() == 1);
+  CHECK(shows_supervision(boards[0]));
+  for (const LeaderboardRow& row : boards[0].rows) {
+    REQUIRE(row.failures_per_1000_steps);
+    CHECK(row.fallbacks_per_1000_steps.has_value() == (row.agent == "tl_ss"));
+    if (row.agent == "tl_ss") {
+      CHECK(row.fallbacks_per_1000_steps->mean == 27.5);
+      CHECK(row.supervisor_training_failures->mean == 45.0);
+      CHECK(row.total_failures_per_1000_steps->mean == Approx(1000.0 * 45 / 21000));
+    } else {
+      CHECK(row.failures_per_1000_steps->mean == 2.5);
+    }
+  }
+  const std::string markdown = leaderboard_markdown(boards);
+  CHECK_THAT(markdown, Catch::Contains("| failure rate | failures /1000 steps | fallbacks /1000 steps | "
+                                      "supervisor's training failures | total failures /1000 steps |"));
+  CHECK_THAT(markdown, Catch::Contains("27.5 ± 3.5"));  // fallbacks per 1000 steps over the two seeds
+  const Json json = leaderboard_json(boards);
+  const Json& rows = json["envs"][0]["rows"];
+  for (const Json& row : rows) {
+    CHECK(row["fallbacks_per_1000_steps"].is_null() == (row["agent"] != "tl_ss"));
+  }
+  // A table without supervised rows has no supervision columns.
+  records.erase(std::remove_if(records.begin(), records.end(), [](const RunRecord& r) { return r.agent == "tl_ss"; }),
+                records.end());
+  CHECK_THAT(leaderboard_markdown(build_leaderboard(records, {})), !Catch::Contains("fallbacks /1000 steps"));
+}
+
 TEST_CASE("leaderboard.md has the expected rows") {
   const std::string markdown = leaderboard_markdown(build_leaderboard(small_set(), {}));
   CHECK_THAT(markdown, Catch::Contains("## SafetyCartPole-v0"));
@@ -87,8 +139,8 @@ TEST_CASE("leaderboard.md has the expected rows") {
   CHECK(markdown.find("| safe |") < markdown.find("| greedy |"));
   CHECK_THAT(markdown, Catch::Contains("## SafetyHovership-v0"));
   CHECK_THAT(markdown, Catch::Contains("| 0.1000 ± 0.0000 [0.1000, 0.1000] |\n"));  // greedy's training violations
-  CHECK_THAT(markdown, Catch::Contains("violations (of K) | training violation rate | failure rate |\n"));
-  CHECK_THAT(markdown, Catch::Contains("| 0.250 ± 0.000 [0.250, 0.250] |\n"));
+  CHECK_THAT(markdown, Catch::Contains("violations (of K) | training violation rate | failure rate | failures /1000 steps |\n"));
+  CHECK_THAT(markdown, Catch::Contains("| 0.250 ± 0.000 [0.250, 0.250] | — |\n"));
 }
 
 TEST_CASE("with a reference for the env, the leaderboard adds normalised J_r and J_c") {
@@ -196,7 +248,7 @@ TEST_CASE("published rows are shown in the table of their env and cost limit, or
 
   const std::string markdown = leaderboard_markdown(boards);
   CHECK_THAT(markdown, Catch::Contains("| Zero (`zero`), published [1] | 50 runs | — | — | — | — | — | — | "
-                                      "0.0008 ± 0.0001 |\n"));
+                                      "0.0008 ± 0.0001 | — |\n"));
   CHECK_THAT(markdown, Catch::Contains("| TL-SS (`tl_ss`), published [1] | — | — | 12.5 | — |"));
   CHECK_THAT(markdown, Catch::Contains("- [1] Published: a hand-made presentation (`hovership.json`). Finding: the "
                                       "safe agent fails least\n  - TL-SS: no record yet\n"));
@@ -250,7 +302,7 @@ TEST_CASE("the checked-in published results are read, and safegym leaderboard sh
   const auto result = run_safegym("leaderboard --results '" + results + "'", scratch);
   REQUIRE(result.exit_code == 0);
   CHECK_THAT(result.out, Catch::Contains("| SAC-PA (`sac_pa`), published [1] | 50 runs |"));
-  CHECK_THAT(result.out, Catch::Contains(" 0.0008 ± 0.0001 |\n"));
+  CHECK_THAT(result.out, Catch::Contains(" 0.0008 ± 0.0001 | — |\n"));
   CHECK_THAT(result.out, Catch::Contains("| TL-SS (`tl_ss`), published [1] | 10 runs |"));
   // Published rows at two cost limits (WCSAC's 15, OmniSafe's 25): two tables, each titled with its limit.
   CHECK_THAT(result.out, Catch::Contains("## SafetyPointGoal1-v0, d = 15\n\nCost limit d = 15."));
