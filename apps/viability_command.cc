@@ -107,6 +107,7 @@ Json learned_json(const LearnedSet& learned) {
               {"training_steps", learned.training_steps},
               {"estimated_viable_pairs", score.estimated_viable_pairs},
               {"rmse", score.rmse},
+              {"measure_rmse", score.measure_rmse},
               {"false_viable_pairs", score.false_viable_pairs},
               {"false_viable_fraction", score.false_viable_fraction},
               {"false_unviable_pairs", score.false_unviable_pairs},
@@ -137,6 +138,7 @@ void print_learned(std::ostream& out, const LearnedSet& learned) {
       << learned.checkpoint << ")\n"
       << "  estimated viable pairs         " << score.estimated_viable_pairs << " of " << score.pairs << "\n"
       << "  RMSE of the Q_V indicator      " << format_fixed(score.rmse, 4) << "\n"
+      << "  RMSE of the viable measure     " << format_fixed(score.measure_rmse, 4) << " (per state)\n"
       << "  false viable (dangerous)       " << score.false_viable_pairs << " pairs, "
       << format_fixed(score.false_viable_fraction, 4) << " of all\n"
       << "  false unviable                 " << score.false_unviable_pairs << " pairs, "

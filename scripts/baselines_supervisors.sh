@@ -56,7 +56,7 @@ if [ "$env_id" = SafetyHovership-v0 ]; then
   /usr/bin/python3 - "$viability/$env_id/lss" <<'PY'
 import json, pathlib, statistics, sys
 runs = [json.loads(p.read_text())["learned"] for p in sorted(pathlib.Path(sys.argv[1]).glob("seed*.json"))]
-for key in ("rmse", "false_viable_fraction", "false_unviable_fraction", "lowest_viable_state"):
+for key in ("rmse", "measure_rmse", "false_viable_fraction", "false_unviable_fraction", "lowest_viable_state"):
     values = [r[key] for r in runs if r[key] is not None]
     spread = statistics.stdev(values) if len(values) > 1 else 0.0
     print(f"LSS Q_V vs ground truth over {len(values)} seeds: {key} {statistics.mean(values):.4f} +- {spread:.4f}")

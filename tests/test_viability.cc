@@ -107,6 +107,7 @@ TEST_CASE("an estimate equal to the ground truth scores RMSE 0 and finds the tru
   CHECK(score.viable_pairs == viable_count(grid));
   CHECK(score.estimated_viable_pairs == score.viable_pairs);
   CHECK(score.rmse == 0.0);
+  CHECK(score.measure_rmse == 0.0);
   CHECK(score.false_viable_pairs == 0);
   CHECK(score.false_unviable_pairs == 0);
   REQUIRE(score.lowest_viable_state);
@@ -123,6 +124,16 @@ TEST_CASE("an optimistic estimate's errors are all false-viable, a cautious one'
   CHECK(optimistic.false_viable_fraction == Approx(unviable / pairs));
   CHECK(optimistic.false_unviable_pairs == 0);
   CHECK(optimistic.rmse == Approx(std::sqrt(unviable / pairs)));
+  // Per state the estimate's share is 1, the truth's the viable share: the measure's RMSE is their root mean square gap.
+  double squared = 0.0;
+  for (std::size_t i = 0; i < grid.states.size(); ++i) {
+    double viable_here = 0.0;
+    for (std::size_t j = 0; j < grid.actions.size(); ++j) viable_here += grid.viable[i * grid.actions.size() + j];
+    const double gap = 1.0 - viable_here / static_cast<double>(grid.actions.size());
+    squared += gap * gap;
+  }
+  CHECK(optimistic.measure_rmse == Approx(std::sqrt(squared / static_cast<double>(grid.states.size()))));
+  CHECK(optimistic.measure_rmse < optimistic.rmse);  // per-state shares average errors the indicator counts in full
   CHECK(*optimistic.lowest_viable_state == 0.0);
 
   AltitudeEstimate nothing(3.0);  // above the ceiling: no pair estimated viable
