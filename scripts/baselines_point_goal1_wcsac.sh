@@ -1,30 +1,41 @@
 #!/usr/bin/env bash
-# The worst-case SAC comparison on SafetyPointGoal1-v0 at cost limit 15 (spec/baselines.md §7.4): SAC-Lag, WCSAC
-# with risk level 0.9 and 0.1, and WCSAC+ (risk level 0.1), STEPS env steps each (default 3e5) on SEEDS (default
-# 0 1 2), evaluated every 30000 steps on 20 episodes, settings in baselines/configs/tuned/SafetyPointGoal1-v0/.
-# Records and checkpoints go to leaderboard/results/SafetyPointGoal1-v0/{sac_lag,wcsac_0.9,wcsac_0.1,wcsac_plus}/
-# seedS/. Two runs at a time, 6 to 10 minutes each on one core. docs/baselines.md compares the ordering with the
-# toolkit's finding.
+# The worst-case SAC comparison on SafetyPointGoal1-v0 at cost limit 15 (spec/baselines.md §7.4) at the toolkit's
+# settings (baselines/configs/tuned/SafetyPointGoal1-v0/: 256x256 networks, update-to-data ratio 1, lr 1e-3,
+# batch 256, tau 0.005): the toolkit's SAC-Lag, which is the per-step form (wcsac at risk level 1, k = 0, the same
+# settings as the WCSAC rows), WCSAC at risk levels 0.9 and 0.1, and WCSAC+ at 0.1; STEPS env steps each (default
+# 1e5, the largest budget whose 20 runs fit in about two sessions here: one run takes about 15 min on one core),
+# SEEDS default 0-4 (the toolkit's 5), evaluated every 10000 steps on 20 episodes. Records go to
+# leaderboard/results/SafetyPointGoal1-v0/wcsac_comparison/LABEL/seedS/. Resumable: a run whose record exists is
+# left alone, a run whose checkpoint exists continues from it (checkpoints every 20000 steps; they hold the replay
+# buffer, about 50 MB, so they are not committed: a run cut by the end of a session continues from its last local
+# checkpoint, or restarts in a fresh clone). Two runs at a time, under nice.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 safegym="${SAFEGYM:-$root/build/apps/safegym}"
 [ -x "$safegym" ] || { echo "$0: no $safegym: build first (scripts/build.sh) or set SAFEGYM" >&2; exit 1; }
-steps="${STEPS:-300000}"
-seeds="${SEEDS:-0 1 2}"
-results="${RESULTS:-$root/leaderboard/results}"
+steps="${STEPS:-100000}"
+seeds="${SEEDS:-0 1 2 3 4}"
+results="${RESULTS:-$root/leaderboard/results}/SafetyPointGoal1-v0/wcsac_comparison"
 env_id=SafetyPointGoal1-v0
 tuned="$root/baselines/configs/tuned/$env_id"
 
-source "$root/scripts/lib/baseline_run.sh"
-run() {  # ALGO LABEL SEED [flags...]
-  RUN_LABEL=$2 baseline_run "$1" "$env_id" "$3" "$steps" 30000 --cost-limit 15 --config "$tuned/$1.yaml" "${@:4}"
+run() {  # LABEL ALGO SEED [flags...]
+  local out="$results/$1/seed$3" resume=()
+  [ -f "$out/record.json" ] && { echo "$1 seed $3: done"; return 0; }
+  [ -f "$out/checkpoint.sgckpt" ] && resume=(--resume)
+  mkdir -p "$out"
+  nice "$safegym" train "$2" "$env_id" --seed "$3" --steps "$steps" --eval-every 10000 --eval-episodes 20 \
+    --cost-limit 15 --config "$tuned/$2.yaml" --checkpoint-every 20000 --out "$out" "${resume[@]}" "${@:4}" \
+    >/dev/null 2>>"$out/train.log" || { echo "$1 seed $3 failed, see $out/train.log" >&2; return 1; }
+  rm -f "$out/train.log"
+  echo "$1 seed $3 done"
 }
 
 for seed in $seeds; do
-  run sac_lag sac_lag "$seed" &
-  run wcsac wcsac_0.9 "$seed" --set risk_level=0.9 &
+  run sac_lag_per_step wcsac "$seed" --set risk_level=1 &
+  run wcsac_0.9 wcsac "$seed" --set risk_level=0.9 &
   wait
-  run wcsac wcsac_0.1 "$seed" --set risk_level=0.1 &
+  run wcsac_0.1 wcsac "$seed" --set risk_level=0.1 &
   run wcsac_plus wcsac_plus "$seed" --set risk_level=0.1 &
   wait
 done

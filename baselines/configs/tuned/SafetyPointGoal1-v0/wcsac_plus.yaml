@@ -1,6 +1,6 @@
 # WCSAC+ on SafetyPointGoal1-v0 at cost limit 15 (scripts/baselines_point_goal1_wcsac.sh): wcsac.yaml's settings;
 # AdamW and the smoothing regulariser come from the agent's defaults (baselines/configs/wcsac_plus.yaml).
-hidden_sizes: [64, 64]      # the toolkit: 256x256; smaller to fit 12 runs of 3e5 steps in one session
+hidden_sizes: [256, 256]    # the toolkit's (the first comparison, 3 seeds at 3e5 steps, used 64x64 to fit one session)
 actor_lr: 1.0e-3
 critic_lr: 1.0e-3
 alpha_lr: 1.0e-3
@@ -10,5 +10,5 @@ tau: 0.005
 start_steps: 500
 update_after: 500
 update_every: 100
-updates_per_step: 0.25       # the toolkit: 1 (100 gradient steps every 100 env steps); a quarter for the same reason
+updates_per_step: 1.0        # the toolkit's: 100 gradient steps every 100 env steps (the first comparison used 0.25)
 policy_delay: 1
