@@ -2,6 +2,7 @@
 # the script): the Freiburg toolkit's comparison settings (spec/baselines.md §7.4: lr 1e-3 for every learner,
 # batch 256, tau 0.005, gamma 0.99, 256x256 networks, update-to-data ratio 1). Risk level 1 is the toolkit's
 # SAC-Lag, the per-step form. Not tuned: every value is the toolkit's or wcsac.yaml's default.
+# Seeds: not tuned (no setting was chosen by comparing runs).
 hidden_sizes: [256, 256]    # the toolkit's (the first comparison, 3 seeds at 3e5 steps, used 64x64 to fit one session)
 actor_lr: 1.0e-3
 critic_lr: 1.0e-3
