@@ -9,7 +9,7 @@
 #     message (an uncaught exception, a failed script load, console.error) is an error.
 #  2. The DOM after the scripts ran (--dump-dom) has the marker data-charts-rendered="N" with N > 0, which the page
 #     sets once every chart has been drawn, and no data-render-error, which its error handler sets.
-# Chromium is not part of the build or the tests; the script asks for it when it is missing.
+# scripts/setup.sh installs Chromium (test_leaderboard_browser uses it too); the script asks for it when it is missing.
 set -euo pipefail
 
 if [ $# -lt 1 ] || [ $# -gt 2 ]; then
