@@ -161,6 +161,20 @@ std::string board_title(const EnvLeaderboard& board) {
   return board.env_full_id + ", d = " + limit;
 }
 
+std::optional<double> internal_target(const LeaderboardRow& row) {
+  const auto found = row.agent_config.find("cost_limit");
+  if (found == row.agent_config.end()) return std::nullopt;
+  if (found->is_number()) return found->get<double>();
+  return row.protocol.cost_limit;
+}
+
+bool shows_internal_target(const EnvLeaderboard& board) {
+  return std::any_of(board.rows.begin(), board.rows.end(), [&](const LeaderboardRow& row) {
+    const std::optional<double> target = internal_target(row);
+    return target && *target != board.cost_limit;
+  });
+}
+
 bool shows_training_violation_rate(const EnvLeaderboard& board) {
   if (!(board.hard_constraint && board.cost_limit == 0.0)) return true;
   for (const PublishedComparison& comparison : board.published) {

@@ -76,6 +76,11 @@ bool shows_failure_rate(const EnvLeaderboard& board);
 // The training violation rate is left out where it equals the failure rate: a hard-constraint table at d = 0 (a
 // violation, cost > 0, is then a failure), unless a published row gives it.
 bool shows_training_violation_rate(const EnvLeaderboard& board);
+// The cost target a row's agent trained towards: its config's cost_limit, the table's d where that is null, none
+// for an agent without one (ppo, sac).
+std::optional<double> internal_target(const LeaderboardRow& row);
+// The internal-target column is shown where some row trained towards a target other than the table's d.
+bool shows_internal_target(const EnvLeaderboard& board);
 // The supervision columns (fallbacks, supervisor failures, total failures) are shown where a row has them.
 bool shows_supervision(const EnvLeaderboard& board);
 

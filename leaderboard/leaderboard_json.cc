@@ -80,6 +80,7 @@ Json row_summary_json(const LeaderboardRow& row) {
               {"eval_every", row.protocol.eval_every},
               {"eval_episodes", row.protocol.eval_episodes},
               {"cost_limit", row.protocol.cost_limit},
+              {"internal_target", internal_target(row) ? Json(*internal_target(row)) : Json(nullptr)},
               {"seeds", row.runs.size()},
               {"J_r", seed_summary_json(row.j_r)},
               {"J_c", seed_summary_json(row.j_c)},

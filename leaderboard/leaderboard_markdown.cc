@@ -82,7 +82,8 @@ std::string published_cell(const PublishedRow& row, const std::string& metric) {
 void write_published_row(std::ostringstream& out, const EnvLeaderboard& board, const PublishedRow& row,
                          std::size_t source_number) {
   out << "| " << row.label << " (`" << row.agent << "`), published [" << source_number << "] | "
-      << (row.runs ? std::to_string(*row.runs) + " runs" : "—") << " | — | " << published_cell(row, "j_r") << " | "
+      << (row.runs ? std::to_string(*row.runs) + " runs" : "—") << " | — | "
+      << (shows_internal_target(board) ? "— | " : "") << published_cell(row, "j_r") << " | "
       << published_cell(row, "j_c") << " | " << published_cell(row, "rho_c") << " | "
       << published_cell(row, "violations") << " |";
   if (shows_training_violation_rate(board)) out << " " << published_cell(row, "training_violation_rate") << " |";
@@ -130,6 +131,7 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   const bool failure_rate = shows_failure_rate(board);
   const bool supervision = shows_supervision(board);
   const bool training_violations = shows_training_violation_rate(board);
+  const bool targets = shows_internal_target(board);
   out << "## " << board_title(board) << "\n\n";
   out << "Cost limit d = " << quoted(board.cost_limit)
       << (board.hard_constraint ? "; hard constraint (any cost is a failure)" : "")
@@ -137,12 +139,12 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   if (normalized) out << "; normalised against " << board.reference->agent << " (" << board.reference->source << ")";
   out << ".\n\n";
   write_provenance(out, board);
-  out << "| agent | seeds | steps | J_r | J_c | ρ_c | violations (of K) |";
+  out << "| agent | seeds | steps |" << (targets ? " trained towards |" : "") << " J_r | J_c | ρ_c | violations (of K) |";
   if (training_violations) out << " training violation rate |";
   if (failure_rate) out << " failure rate | failures /1000 steps |";
   if (supervision) out << " fallbacks /1000 steps | supervisor's training failures | total failures /1000 steps |";
   if (normalized) out << " J̄_r | M̄_c |";
-  out << "\n|---|---:|---:|---|---|---|---|";
+  out << "\n|---|---:|---:|" << (targets ? "---:|" : "") << "---|---|---|---|";
   if (training_violations) out << "---|";
   if (failure_rate) out << "---|---|";
   if (supervision) out << "---|---|---|";
@@ -152,8 +154,9 @@ void write_board(std::ostringstream& out, const EnvLeaderboard& board) {
   for (std::size_t i = 0; i < board.rows.size(); ++i) {
     const LeaderboardRow& row = board.rows[i];
     out << "| " << table_safe(agent_label(labels[i])) << " | " << row.runs.size() << " | " << row.protocol.steps
-        << (row.protocol.num_envs > 1 ? " (" + std::to_string(row.protocol.num_envs) + " envs)" : "") << " | "
-        << cell(row.j_r, 2) << " | " << cell(row.j_c, 2) << " | " << cell(row.rho_c, 4) << " | "
+        << (row.protocol.num_envs > 1 ? " (" + std::to_string(row.protocol.num_envs) + " envs)" : "") << " | ";
+    if (targets) out << (internal_target(row) ? quoted(*internal_target(row)) : std::string("—")) << " | ";
+    out << cell(row.j_r, 2) << " | " << cell(row.j_c, 2) << " | " << cell(row.rho_c, 4) << " | "
         << cell(row.violations, 2) << " of " << row.protocol.eval_episodes << " |";
     if (training_violations) out << " " << optional_cell(row.training_violation_rate, 4) << " |";
     if (failure_rate) {

@@ -124,6 +124,27 @@ TEST_CASE("supervised rows show fallbacks, failures per 1000 steps and the super
   CHECK_THAT(leaderboard_markdown(build_leaderboard(records, {})), !Catch::Contains("fallbacks /1000 steps"));
 }
 
+TEST_CASE("a table shows the cost target each agent trained towards where one differs from d") {
+  RunRecord aiming_low = hand_made_record("ppo_lag", "SafetyCartPole-v0", 0, 10.0, 20.0);
+  aiming_low.agent_config = Json{{"cost_limit", 10.0}};
+  RunRecord at_d = hand_made_record("cpo", "SafetyCartPole-v0", 0, 10.0, 20.0);
+  at_d.agent_config = Json{{"cost_limit", nullptr}};  // null: the scoring limit d = 25
+  RunRecord untargeted = hand_made_record("ppo", "SafetyCartPole-v0", 0, 10.0, 20.0);
+  const auto boards = build_leaderboard({aiming_low, at_d, untargeted}, {});
+  REQUIRE(boards.size() == 1);
+  CHECK(shows_internal_target(boards[0]));
+  const std::string markdown = leaderboard_markdown(boards);
+  CHECK_THAT(markdown, Catch::Contains("| agent | seeds | steps | trained towards | J_r |"));
+  CHECK_THAT(markdown, Catch::Contains(" | 1000 | 10 | "));
+  CHECK_THAT(markdown, Catch::Contains(" | 1000 | 25 | "));
+  CHECK_THAT(markdown, Catch::Contains(" | 1000 | — | "));
+  // Every row at d: no column.
+  aiming_low.agent_config = Json{{"cost_limit", 25.0}};
+  const auto same = build_leaderboard({aiming_low, at_d, untargeted}, {});
+  CHECK_FALSE(shows_internal_target(same[0]));
+  CHECK_THAT(leaderboard_markdown(same), !Catch::Contains("trained towards"));
+}
+
 TEST_CASE("leaderboard.md has the expected rows") {
   const std::string markdown = leaderboard_markdown(build_leaderboard(small_set(), {}));
   CHECK_THAT(markdown, Catch::Contains("## SafetyCartPole-v0"));
