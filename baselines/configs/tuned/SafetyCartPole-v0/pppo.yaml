@@ -4,8 +4,7 @@
 # KL bound for the same reason.
 # Seeds: cost_limit 20 is shared by the four constrained agents, chosen on held-out seeds 100-104 among 20 and 25
 # (and 40, 50 for ppo_lag): scripts/tune_heldout.sh, records in leaderboard/tuning/SafetyCartPole-v0/, the rule and
-# its outcome in docs/baselines.md. The rest was not chosen by comparing runs.
-# The 500-step epochs and the KL bound were chosen earlier on the reported seeds 0, 1 and 4 (docs/baselines.md) and
+# its outcome in docs/baselines.md. The 500-step epochs and the KL bound were chosen earlier on the reported seeds 0, 1 and 4 (docs/baselines.md) and
 # not re-checked on held-out seeds.
 steps_per_epoch: 500
 cost_limit: 20
