@@ -22,4 +22,4 @@ init_log_std: 0.0
 normalize_obs: true
 standardize_advantages: true
 cost_limit: null
-constraint_units: per_step   # c = (J_c - d) / mean episode length | episode: c = J_c - d (OmniSafe's)
+constraint_units: episode    # c = J_c - d (OmniSafe's) | per_step: c = (J_c - d) / mean episode length

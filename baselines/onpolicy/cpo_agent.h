@@ -4,10 +4,11 @@
 // surrogate does not fall. The critics are then fitted on the epoch.
 //
 // c, the linearised constraint's violation, by the setting `constraint_units`:
+//   episode   J_c - d, OmniSafe's (the default): in a 1000-step task 1000 times the per-step form, so nearly every
+//             epoch above d takes the pure recovery step and every epoch below it the plain trust-region step
 //   per_step  (J_c - d) / mean episode length: b is the gradient of a per-step surrogate, so the slack is put in
-//             per-step units too (safety-starter-agents' choice; the default)
-//   episode   J_c - d, OmniSafe's: in a 1000-step task 1000 times larger, so every epoch above d takes the pure
-//             recovery step and every epoch below it the plain trust-region step (docs/baselines.md compares them).
+//             per-step units too (safety-starter-agents' choice). On PointGoal1 it leaves CPO at about twice d
+//             (docs/baselines.md has both on the same seeds).
 #pragma once
 
 #include "baselines/onpolicy/cpo_step.h"

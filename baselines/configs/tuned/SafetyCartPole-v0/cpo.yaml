@@ -5,3 +5,4 @@
 # its outcome in docs/baselines.md. The rest was not chosen by comparing runs.
 steps_per_epoch: 2000
 cost_limit: 20
+constraint_units: per_step   # c in per-step units, as CartPole's results were first made with (OmniSafe's episode units are cpo.yaml's default)
