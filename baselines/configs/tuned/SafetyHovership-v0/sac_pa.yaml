@@ -1,9 +1,9 @@
 # SAC-PA on SafetyHovership-v0 (scripts/baselines_supervisors.sh): the reference's discount 0.8, small networks for a
 # 1-D state and action, 1000 uniform warm-up steps, and a faster penalty (p rises by 10 * the batch's failure
 # fraction per gradient step), so p soon passes the largest discounted return 50 / (1 - 0.8) = 250.
-# Seeds: the penalty rate 10 was chosen in the first runs on the reported seeds (before the held-out rule,
-# docs/baselines.md "Held-out seeds"); not yet re-checked on seeds >= 100. The rest is the reference's or fixed by
-# the task's size.
+# Seeds: the penalty rate 10 was first chosen on the reported seeds, then re-checked on held-out seeds 100-104
+# (scripts/tune_heldout.sh, leaderboard/tuning/SafetyHovership-v0/sac_pa/): training failure rate 0.043 at 10
+# against 0.095 at 1, so 10 stays. The rest is the reference's or fixed by the task's size.
 hidden_sizes: [64, 64]
 gamma: 0.8
 policy_delay: 1
