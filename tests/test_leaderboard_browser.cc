@@ -208,6 +208,16 @@ fs::path leaderboard_page_of(const std::string& results, const std::string& out,
   return fs::path(out) / "index.html";
 }
 
+// The page of crowded_records(), written as a results directory in `scratch`, without published rows.
+fs::path crowded_page(const ScratchDir& scratch) {
+  const std::string results = scratch.file("results");
+  int n = 0;
+  for (const RunRecord& record : crowded_records()) {
+    write_record(results + "/record" + std::to_string(n++) + ".json", record);
+  }
+  return leaderboard_page_of(results, scratch.file("page"), scratch.file("no_published"), scratch);
+}
+
 // Replace the page's embedded data with `data`.
 void replace_data(const fs::path& page, const Json& data) {
   std::string html = read_text(page);
@@ -243,12 +253,7 @@ TEST_CASE("the page of the committed records reads at 1280 px in headless Chromi
 TEST_CASE("a crowded table (one agent name with several configs, one config at two budgets) reads at 1280 px") {
   chromium();
   ScratchDir scratch;
-  const std::string results = scratch.file("results");
-  int n = 0;
-  for (const RunRecord& record : crowded_records()) {
-    write_record(results + "/record" + std::to_string(n++) + ".json", record);
-  }
-  const fs::path page = leaderboard_page_of(results, scratch.file("page"), scratch.file("no_published"), scratch);
+  const fs::path page = crowded_page(scratch);
   const Json data = embedded_data(page);
   REQUIRE(data["envs"].size() == 1);
   REQUIRE(data["envs"][0]["rows"].size() == 10);
@@ -261,12 +266,7 @@ TEST_CASE("a crowded table (one agent name with several configs, one config at t
 TEST_CASE("the browser check fails a page whose labels are the whole config JSON (the old page)") {
   chromium();
   ScratchDir scratch;
-  const std::string results = scratch.file("results");
-  int n = 0;
-  for (const RunRecord& record : crowded_records()) {
-    write_record(results + "/record" + std::to_string(n++) + ".json", record);
-  }
-  const fs::path page = leaderboard_page_of(results, scratch.file("page"), scratch.file("no_published"), scratch);
+  const fs::path page = crowded_page(scratch);
   Json data = embedded_data(page);
   for (Json& row : data["envs"][0]["rows"]) {
     // What the page showed before the short ids: the agent name and its config, for the cell and the legend.
@@ -285,12 +285,7 @@ TEST_CASE("the browser check fails a page whose labels are the whole config JSON
 TEST_CASE("the browser check fails a page with console errors or a config missing from the listing") {
   chromium();
   ScratchDir scratch;
-  const std::string results = scratch.file("results");
-  int n = 0;
-  for (const RunRecord& record : crowded_records()) {
-    write_record(results + "/record" + std::to_string(n++) + ".json", record);
-  }
-  const fs::path page = leaderboard_page_of(results, scratch.file("page"), scratch.file("no_published"), scratch);
+  const fs::path page = crowded_page(scratch);
   Json data = embedded_data(page);
   data["envs"][0]["configs"].erase(0);  // the first row's config no longer listed
   replace_data(page, data);
