@@ -98,7 +98,7 @@ bool TlSsAgent::choose_supervised(const Vector<Real>& observation, const Matrix<
   while (chosen < values.size() && !(values[chosen] > 0)) ++chosen;
   const bool fallback = chosen == values.size();
   if (fallback) {
-    // No candidate in Q_V: the first (the source, spec/baselines.md §8), or the least unsafe by the supervisor's own value.
+    // No candidate in Q_V: the first (the source's choice), or the least unsafe by the supervisor's own value.
     chosen = 0;
     if (fallback_to_max_value_) values.maxCoeff(&chosen);
   }
