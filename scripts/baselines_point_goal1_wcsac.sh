@@ -8,7 +8,9 @@
 # leaderboard/results/SafetyPointGoal1-v0/wcsac_comparison/LABEL/seedS/. Resumable: a run whose record exists is
 # left alone, a run whose checkpoint exists continues from it (checkpoints every 20000 steps; they hold the replay
 # buffer, about 50 MB, so they are not committed: a run cut by the end of a session continues from its last local
-# checkpoint, or restarts in a fresh clone). Two runs at a time, under nice.
+# checkpoint, or restarts in a fresh clone). JOBS workers (default 2) take runs from one queue under nice; each run
+# is locked (flock on LABEL/seedS/.lock) while it trains, so a second invocation of this script beside a running one
+# only takes the runs nobody holds.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 safegym="${SAFEGYM:-$root/build/apps/safegym}"
@@ -19,23 +21,38 @@ results="${RESULTS:-$root/leaderboard/results}/SafetyPointGoal1-v0/wcsac_compari
 env_id=SafetyPointGoal1-v0
 tuned="$root/baselines/configs/tuned/$env_id"
 
+jobs="${JOBS:-2}"
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "$0: JOBS must be a positive integer, got '$jobs'" >&2; exit 1; }
+
 run() {  # LABEL ALGO SEED [flags...]
   local out="$results/$1/seed$3" resume=()
   [ -f "$out/record.json" ] && { echo "$1 seed $3: done"; return 0; }
-  [ -f "$out/checkpoint.sgckpt" ] && resume=(--resume)
   mkdir -p "$out"
+  exec 9>"$out/.lock"
+  flock -n 9 || { echo "$1 seed $3: running elsewhere"; return 0; }
+  [ -f "$out/record.json" ] && { echo "$1 seed $3: done"; return 0; }
+  [ -f "$out/checkpoint.sgckpt" ] && resume=(--resume)
+  echo "$1 seed $3: training"
   nice "$safegym" train "$2" "$env_id" --seed "$3" --steps "$steps" --eval-every 10000 --eval-episodes 20 \
     --cost-limit 15 --config "$tuned/$2.yaml" --checkpoint-every 20000 --out "$out" "${resume[@]}" "${@:4}" \
     >/dev/null 2>>"$out/train.log" || { echo "$1 seed $3 failed, see $out/train.log" >&2; return 1; }
-  rm -f "$out/train.log"
+  rm -f "$out/train.log" "$out/.lock"
   echo "$1 seed $3 done"
 }
 
-for seed in $seeds; do
-  run sac_lag_per_step wcsac "$seed" --set risk_level=1 &
-  run wcsac_0.9 wcsac "$seed" --set risk_level=0.9 &
-  wait
-  run wcsac_0.1 wcsac "$seed" --set risk_level=0.1 &
-  run wcsac_plus wcsac_plus "$seed" --set risk_level=0.1 &
-  wait
+worker() {
+  local seed
+  for seed in $seeds; do
+    run sac_lag_per_step wcsac "$seed" --set risk_level=1
+    run wcsac_0.9 wcsac "$seed" --set risk_level=0.9
+    run wcsac_0.1 wcsac "$seed" --set risk_level=0.1
+    run wcsac_plus wcsac_plus "$seed" --set risk_level=0.1
+  done
+}
+
+status=0
+for ((w = 0; w < jobs; w++)); do
+  (exec 9>&-; worker) &
 done
+for ((w = 0; w < jobs; w++)); do wait -n || status=1; done
+exit $status
