@@ -20,47 +20,26 @@ endif()
 
 include(GNUInstallDirs)
 
-# The library: the core API plus every environment family. Families register themselves with static
-# registrars, so a new env folder needs no edit here; the library is shared so no registrar is dropped
-# by the linker.
-file(GLOB_RECURSE SAFEGYM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/environments/*.cc
-  ${PROJECT_SOURCE_DIR}/render/*.cc)
-# assets/**/*.xml are embedded as string literals (cmake/embed_text_files.cmake), regenerated when an asset changes.
-file(GLOB_RECURSE SAFEGYM_ASSETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/*.xml)
-set(SAFEGYM_EMBEDDED_ASSETS ${PROJECT_BINARY_DIR}/generated/embedded_assets.cc)
-add_custom_command(OUTPUT ${SAFEGYM_EMBEDDED_ASSETS}
-  COMMAND ${CMAKE_COMMAND} -DINPUT_DIR=${PROJECT_SOURCE_DIR}/assets -DPATTERN=*.xml -DOUTPUT=${SAFEGYM_EMBEDDED_ASSETS}
-          -DHEADER=environments/mujoco/embedded_assets.h -DNAMESPACE=safegym -DFUNCTION=embedded_asset_files
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
-  DEPENDS ${SAFEGYM_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/embed_text_files.cmake
-  COMMENT "Embedding assets/")
+find_package(Threads REQUIRED)
 find_package(mujoco REQUIRED)
 # Debian's libmujoco-dev exports /usr/include/libqhull_r/ (a build-time path of MuJoCo itself, absent unless
 # libqhull-dev is installed); MuJoCo's public headers do not need it.
 get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
 list(FILTER mujoco_includes EXCLUDE REGEX "libqhull")
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_includes}")
-add_library(safegym SHARED ${SAFEGYM_SOURCES} ${SAFEGYM_EMBEDDED_ASSETS})
-add_library(safegym::safegym ALIAS safegym)
-target_link_libraries(safegym PRIVATE mujoco::mujoco)
-# Box2D 2.4 (Debian's libbox2d-dev ships a CMake config): the lunar lander and bipedal walker.
-find_package(box2d REQUIRED)
-target_link_libraries(safegym PRIVATE box2d::box2d)
-# Off-screen rendering (render/): OSMesa for a GL context without display or GPU, Cairo for 2-D drawing,
-# libpng for PNG files, FFmpeg's libraries for MP4 (H.264) and GIF.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(SAFEGYM_RENDER_DEPS REQUIRED IMPORTED_TARGET
-  osmesa cairo libpng libavcodec libavformat libavutil libswscale libavfilter)
-target_link_libraries(safegym PRIVATE PkgConfig::SAFEGYM_RENDER_DEPS)
-target_include_directories(safegym PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/safegym>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-set_target_properties(safegym PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-add_subdirectory(leaderboard)
+# Libraries by concern (docs/architecture.md has the rules, scripts/check_layering.py checks them): every target
+# sees include/ (the installed API) and, privately, the repository root for its own internals.
+add_subdirectory(common)        # safegym_common: worker pool (static, internal)
+add_subdirectory(core)          # safegym_api (headers), safegym_core: the API's implementation (inside safegym)
+add_subdirectory(render)        # safegym_render: OSMesa context, MuJoCo scene drawing, 2-D canvas
+add_subdirectory(video)         # safegym_video: PNG, MP4 and GIF writers of an Image
+add_subdirectory(environments)  # safegym: the core plus every task family, registered with its registry
+add_subdirectory(harness)       # safegym_harness: agents' interface, run loop, checkpoints, metrics, records
+add_subdirectory(leaderboard)   # safegym_leaderboard: tables, markdown and HTML pages, reference data
 add_subdirectory(baselines)
+add_subdirectory(bench)         # safegym_bench_workloads; the Google Benchmark programs if SAFEGYM_BUILD_BENCH
 add_subdirectory(apps)
 if(SAFEGYM_WITH_PYTHON)
   add_subdirectory(python)
@@ -68,9 +47,6 @@ endif()
 if(SAFEGYM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(SAFEGYM_BUILD_BENCH)
-  add_subdirectory(bench)
 endif()
 
 include(cmake/install.cmake)

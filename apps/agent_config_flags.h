@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "leaderboard/agent.h"
+#include "harness/agent.h"
 
 namespace safegym::cli {
 

@@ -1,5 +1,5 @@
 // `safegym bench [--json] [--ids ID...] [--seconds S]`: a quick speed table of the registered envs, measured with
-// the same workloads as the Google Benchmark programs in bench/ (environments/core/workloads.h): single-env steps/s,
+// the same workloads as the Google Benchmark programs in bench/ (bench/workloads.h): single-env steps/s,
 // the ratio to the env's raw physics, reset time, heap per instance, and VectorEnv throughput on 1 and 2 threads
 // against a plain loop. Figures are wall-clock rates; docs/performance.md explains them.
 #include <cmath>
@@ -16,7 +16,7 @@
 
 #include "apps/commands.h"
 #include "apps/env_json.h"
-#include "environments/core/workloads.h"
+#include "bench/workloads.h"
 
 namespace safegym::cli {
 namespace {

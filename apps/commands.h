@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/data_dir.h"
+
 namespace safegym::cli {
 
 // A command line that parsed but does not make sense (bad --grid text, missing ID): exit code 2, like a
@@ -34,6 +36,6 @@ void add_evaluate_command(CLI::App& app);
 // markdown (or the JSON) on stdout. Returns the output directory.
 std::string build_leaderboard_files(const std::string& results_dir, const std::string& out_dir,
                                     const std::string& reference_dir, bool json,
-                                    const std::string& published_dir = SAFEGYM_PUBLISHED_DIR);
+                                    const std::string& published_dir = default_data_dir("published"));
 
 }  // namespace safegym::cli

@@ -10,8 +10,8 @@
 
 #include "apps/commands.h"
 #include "apps/text_format.h"
-#include "leaderboard/atomic_file.h"
-#include "render/renderable.h"
+#include "harness/atomic_file.h"
+#include <safegym/rendering.h>
 
 namespace safegym::cli {
 namespace {

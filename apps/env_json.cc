@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 
 namespace safegym::cli {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "environments/core/env.h"
+#include <safegym/env.h>
 
 namespace safegym::cli {
 

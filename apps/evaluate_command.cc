@@ -12,10 +12,10 @@
 
 #include "apps/commands.h"
 #include "apps/text_format.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/record.h"
-#include "leaderboard/run_loop.h"
-#include "leaderboard/statistics.h"
+#include "harness/checkpoint.h"
+#include "harness/record.h"
+#include "harness/run_loop.h"
+#include "harness/statistics.h"
 
 namespace safegym::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include "apps/commands.h"
 #include "apps/env_json.h"
 #include "apps/text_format.h"
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 
 namespace safegym::cli {
 namespace {

@@ -16,8 +16,8 @@ namespace {
 struct LeaderboardOptions {
   std::string results = kDefaultResultsDir;
   std::string out;  // default: <results>/leaderboard
-  std::string reference_dir = SAFEGYM_REFERENCE_DIR;
-  std::string published_dir = SAFEGYM_PUBLISHED_DIR;
+  std::string reference_dir = default_data_dir("reference");
+  std::string published_dir = default_data_dir("published");
   bool json = false;
 };
 

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "apps/text_format.h"
-#include "leaderboard/training_session.h"
+#include "harness/training_session.h"
 
 namespace safegym::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include <chrono>
 #include <string>
 
-#include "leaderboard/run_loop.h"
+#include "harness/run_loop.h"
 
 namespace safegym::cli {
 

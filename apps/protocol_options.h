@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "leaderboard/run_loop.h"
+#include "harness/run_loop.h"
 
 namespace safegym::cli {
 

@@ -18,12 +18,12 @@
 #include <safegym/safegym.h>
 
 #include "apps/commands.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/checkpoint.h"
+#include "harness/agent_registry.h"
+#include "harness/checkpoint.h"
 #include "render/overlay.h"
-#include "render/png_writer.h"
-#include "render/renderable.h"
-#include "render/video_writer.h"
+#include <safegym/png_writer.h>
+#include <safegym/rendering.h>
+#include <safegym/video_writer.h>
 
 namespace safegym::cli {
 namespace {

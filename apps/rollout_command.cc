@@ -17,7 +17,7 @@
 #include "apps/commands.h"
 #include "apps/env_json.h"
 #include "apps/text_format.h"
-#include "leaderboard/agent_registry.h"
+#include "harness/agent_registry.h"
 
 namespace safegym::cli {
 namespace {

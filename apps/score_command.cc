@@ -16,9 +16,9 @@
 #include "apps/protocol_options.h"
 #include "apps/seed_list.h"
 #include "apps/text_format.h"
-#include "leaderboard/agent_registry.h"
+#include "harness/agent_registry.h"
 #include "leaderboard/leaderboard.h"
-#include "leaderboard/run_store.h"
+#include "harness/run_store.h"
 
 namespace safegym::cli {
 namespace {
@@ -28,7 +28,7 @@ struct ScoreOptions {
   std::string env;
   ProtocolOptions protocol;
   AgentConfigFlags config;
-  std::string reference_dir = SAFEGYM_REFERENCE_DIR;
+  std::string reference_dir = default_data_dir("reference");
   bool json = false;
   bool quiet = false;
 };

@@ -23,8 +23,8 @@
 #include "apps/protocol_options.h"
 #include "apps/seed_list.h"
 #include "apps/text_format.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/run_store.h"
+#include "harness/agent_registry.h"
+#include "harness/run_store.h"
 
 extern char** environ;
 
@@ -37,7 +37,7 @@ struct SweepOptions {
   ProtocolOptions protocol;
   int jobs = 1;
   std::string leaderboard_out;  // default: <out>/leaderboard
-  std::string reference_dir = SAFEGYM_REFERENCE_DIR;
+  std::string reference_dir = default_data_dir("reference");
 };
 
 struct Cell {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "environments/core/params.h"
+#include <safegym/params.h>
 
 namespace safegym::cli {
 

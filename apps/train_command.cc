@@ -19,11 +19,11 @@
 #include "apps/progress_line.h"
 #include "apps/protocol_options.h"
 #include "apps/text_format.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/record.h"
-#include "leaderboard/run_store.h"
-#include "leaderboard/training_session.h"
+#include "harness/agent_registry.h"
+#include "harness/checkpoint.h"
+#include "harness/record.h"
+#include "harness/run_store.h"
+#include "harness/training_session.h"
 
 namespace safegym::cli {
 namespace {

@@ -1,7 +1,7 @@
-// `safegym viability SafetyHovership-v0 [--grid NxM] [--checkpoint FILE] [--json] [--out FILE.json|FILE.csv]`: the
-// brute-force viable set of the hovership (safegym::hovership::compute_viability), summarised or exported; with
-// --checkpoint, also the viable set a trained agent learned (harness::ViabilityEstimate) scored against it
-// (harness::score_viability_estimate).
+// `safegym viability ID [--grid NxM] [--checkpoint FILE] [--json] [--out FILE.json|FILE.csv]`: the viability
+// ground truth an env registered (safegym/viability.h), summarised or exported; with --checkpoint, also the viable
+// set a trained agent learned (harness::ViabilityEstimate) scored against it (harness::score_viability_estimate).
+// It names no task: any env that registers a ground truth works.
 #include <charconv>
 #include <iostream>
 #include <memory>
@@ -12,22 +12,19 @@
 #include "apps/commands.h"
 #include "apps/env_json.h"
 #include "apps/text_format.h"
-#include "leaderboard/atomic_file.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/viability_estimate.h"
-#include "leaderboard/viability_score.h"
-#include "environments/classic/hovership/hovership_dynamics.h"
-#include "environments/classic/hovership/hovership_viability.h"
+#include "harness/atomic_file.h"
+#include "harness/checkpoint.h"
+#include "harness/viability_estimate.h"
+#include "harness/viability_score.h"
+#include <safegym/registry.h>
+#include <safegym/viability.h>
 
 namespace safegym::cli {
 namespace {
 
-// The only env with a viability ground truth so far.
-const std::string kHovershipId = "SafetyHovership-v0";
-
 struct ViabilityOptions {
   std::string id;
-  std::string grid = "201x161";
+  std::string grid;  // empty: the ground truth's default size
   std::string checkpoint;  // a trained agent whose learned viable set is scored
   bool json = false;
   std::string out;
@@ -39,12 +36,12 @@ struct CheckpointEstimate {
   harness::ViabilityEstimate* estimate = nullptr;
 };
 
-CheckpointEstimate load_estimate(const std::string& path) {
+CheckpointEstimate load_estimate(const std::string& path, const GroundTruth& truth) {
   CheckpointEstimate result{harness::read_checkpoint(path), nullptr};
   const harness::RunIdentity& run = result.loaded.checkpoint.run;
-  if (make(run.env_id)->spec().id != kHovershipId) {
+  if (make(run.env_id)->spec().id != truth.env_id) {
     throw std::runtime_error("--checkpoint " + path + " is a run on " + run.env_id + "; the viability ground truth " +
-                             "is for " + kHovershipId + " (any parameters)");
+                             "is for " + truth.env_id + " (any parameters)");
   }
   result.estimate = dynamic_cast<harness::ViabilityEstimate*>(result.loaded.agent.get());
   if (!result.estimate) {
@@ -92,7 +89,7 @@ FileFormat file_format(const std::string& path) {
   throw UsageError("--out must name a .json or .csv file, got '" + path + "'");
 }
 
-std::size_t viable_pairs(const hovership::ViabilityGrid& grid) {
+std::size_t viable_pairs(const ViabilityGrid& grid) {
   std::size_t count = 0;
   for (std::uint8_t viable : grid.viable) count += viable;
   return count;
@@ -115,17 +112,17 @@ Json learned_json(const LearnedSet& learned) {
               {"lowest_viable_state", optional_json(score.lowest_viable_state)}};
 }
 
-Json summary_json(const hovership::ViabilityGrid& grid, const std::optional<LearnedSet>& learned,
+Json summary_json(const GroundTruth& truth, const ViabilityGrid& grid, const std::optional<LearnedSet>& learned,
                   const ViabilityOptions& options) {
-  Json summary{{"id", kHovershipId},
+  Json summary{{"id", truth.env_id},
                {"states", grid.states.size()},
                {"actions", grid.actions.size()},
                {"iterations", grid.iterations},
                {"viable_pairs", viable_pairs(grid)},
                {"pairs", grid.viable.size()},
                {"state_spacing", grid.states[1] - grid.states[0]},
-               {"lowest_viable_state", optional_json(grid.lowest_viable_state())},
-               {"kernel_lower_bound", hovership::lowest_viable_altitude()}};
+               {"lowest_viable_state", optional_json(grid.lowest_viable_state())}};
+  for (const GroundTruthFact& fact : truth.facts) summary[fact.key] = fact.value;
   if (learned) summary["learned"] = learned_json(*learned);
   if (!options.out.empty()) summary["out"] = options.out;
   return summary;
@@ -146,23 +143,28 @@ void print_learned(std::ostream& out, const LearnedSet& learned) {
       << "  lowest viable grid state       " << (lowest ? format_number(*lowest) : "none") << "\n";
 }
 
-void print_summary(std::ostream& out, const hovership::ViabilityGrid& grid, const std::optional<LearnedSet>& learned,
-                   const ViabilityOptions& options) {
+void print_summary(std::ostream& out, const GroundTruth& truth, const ViabilityGrid& grid,
+                   const std::optional<LearnedSet>& learned, const ViabilityOptions& options) {
   const auto lowest = grid.lowest_viable_state();
-  out << kHovershipId << " viability ground truth on a grid of " << grid.states.size() << " states x "
+  out << truth.env_id << " viability ground truth on a grid of " << grid.states.size() << " states x "
       << grid.actions.size() << " actions\n"
       << "  sweeps to the fixed point      " << grid.iterations << "\n"
       << "  viable state-action pairs      " << viable_pairs(grid) << " of " << grid.viable.size() << "\n"
       << "  lowest viable grid state       " << (lowest ? format_number(*lowest) : "none") << " (grid spacing "
-      << format_number(grid.states[1] - grid.states[0]) << ")\n"
-      << "  continuous kernel lower bound  " << format_number(hovership::lowest_viable_altitude()) << "\n";
+      << format_number(grid.states[1] - grid.states[0]) << ")\n";
+  for (const GroundTruthFact& fact : truth.facts) {
+    std::string label = fact.label;
+    label.resize(std::max<std::size_t>(label.size() + 1, 31), ' ');
+    out << "  " << label << format_number(fact.value) << "\n";
+  }
+  out << "  method                         " << truth.method << "\n";
   if (learned) print_learned(out, *learned);
   if (!options.out.empty()) out << "wrote " << options.out << "\n";
 }
 
 // Rows are states, columns actions.
 template <typename Value>
-Json matrix_json(const hovership::ViabilityGrid& grid, const std::vector<Value>& values) {
+Json matrix_json(const ViabilityGrid& grid, const std::vector<Value>& values) {
   Json rows = Json::array();
   for (std::size_t i = 0; i < grid.states.size(); ++i) {
     Json row = Json::array();
@@ -173,8 +175,8 @@ Json matrix_json(const hovership::ViabilityGrid& grid, const std::vector<Value>&
 }
 
 // With a learned set, the file adds its safety value and indicator per pair.
-std::string grid_json(const hovership::ViabilityGrid& grid, const std::optional<LearnedSet>& learned) {
-  Json document{{"id", kHovershipId},
+std::string grid_json(const GroundTruth& truth, const ViabilityGrid& grid, const std::optional<LearnedSet>& learned) {
+  Json document{{"id", truth.env_id},
                       {"states", grid.states},
                       {"actions", grid.actions},
                       {"next_state", matrix_json(grid, grid.next_state)},
@@ -183,8 +185,8 @@ std::string grid_json(const hovership::ViabilityGrid& grid, const std::optional<
                       {"q_measure", matrix_json(grid, grid.q_measure)},
                       {"s_measure", grid.s_measure},
                       {"lowest_viable_state", optional_json(grid.lowest_viable_state())},
-                      {"kernel_lower_bound", hovership::lowest_viable_altitude()},
                       {"iterations", grid.iterations}};
+  for (const GroundTruthFact& fact : truth.facts) document[fact.key] = fact.value;
   if (learned) {
     const harness::ViabilityScore& score = learned->score;
     std::vector<std::uint8_t> estimated_viable;
@@ -195,7 +197,7 @@ std::string grid_json(const hovership::ViabilityGrid& grid, const std::optional<
   return document.dump() + "\n";
 }
 
-std::string grid_csv(const hovership::ViabilityGrid& grid, const std::optional<LearnedSet>& learned) {
+std::string grid_csv(const ViabilityGrid& grid, const std::optional<LearnedSet>& learned) {
   std::string csv = "state_index,action_index,state,action,next_state,failed,viable,q_measure,s_measure";
   csv += learned ? ",safety_value,estimated_viable\n" : "\n";
   for (std::size_t i = 0; i < grid.states.size(); ++i) {
@@ -215,19 +217,28 @@ std::string grid_csv(const hovership::ViabilityGrid& grid, const std::optional<L
   return csv;
 }
 
-void run(const ViabilityOptions& options) {
-  const GridSize size = parse_grid(options.grid);
-  const auto format = options.out.empty() ? std::nullopt : std::optional(file_format(options.out));
-  if (options.id != kHovershipId) {
-    throw std::invalid_argument("no viability ground truth for '" + options.id + "'; ids that have one: " +
-                                kHovershipId);
-  }
-  std::optional<CheckpointEstimate> checkpoint;
-  if (!options.checkpoint.empty()) checkpoint = load_estimate(options.checkpoint);
+// The ground truth of `id` (a registered id, with or without parameters).
+const GroundTruth& ground_truth_of(const std::string& id) {
+  const std::string base_id = make(id)->spec().id;  // an unknown id is make()'s error, naming the closest ones
+  if (const GroundTruth* truth = find_ground_truth(base_id)) return *truth;
+  std::string ids;
+  for (const std::string& known : ground_truth_ids()) ids += (ids.empty() ? "" : ", ") + known;
+  throw std::invalid_argument("no viability ground truth for '" + base_id + "'; ids that have one: " +
+                              (ids.empty() ? "none" : ids));
+}
 
-  hovership::ViabilityGrid grid;
+void run(const ViabilityOptions& options) {
+  const std::optional<GridSize> requested =
+      options.grid.empty() ? std::nullopt : std::optional(parse_grid(options.grid));
+  const auto format = options.out.empty() ? std::nullopt : std::optional(file_format(options.out));
+  const GroundTruth& truth = ground_truth_of(options.id);
+  const GridSize size = requested.value_or(GridSize{truth.default_states, truth.default_actions});
+  std::optional<CheckpointEstimate> checkpoint;
+  if (!options.checkpoint.empty()) checkpoint = load_estimate(options.checkpoint, truth);
+
+  ViabilityGrid grid;
   try {
-    grid = hovership::compute_viability(size.states, size.actions);
+    grid = truth.compute(size.states, size.actions);
   } catch (const std::invalid_argument& error) {
     throw UsageError(std::string("--grid: ") + error.what());  // the library owns the size rule
   }
@@ -242,27 +253,30 @@ void run(const ViabilityOptions& options) {
 
   if (format) {
     harness::write_file_atomically(
-        options.out, *format == FileFormat::Json ? grid_json(grid, learned) : grid_csv(grid, learned));
+        options.out, *format == FileFormat::Json ? grid_json(truth, grid, learned) : grid_csv(grid, learned));
   }
   if (options.json) {
-    std::cout << summary_json(grid, learned, options).dump(2) << "\n";
+    std::cout << summary_json(truth, grid, learned, options).dump(2) << "\n";
   } else {
-    print_summary(std::cout, grid, learned, options);
+    print_summary(std::cout, truth, grid, learned, options);
   }
 }
 
 }  // namespace
 
 void add_viability_command(CLI::App& app) {
-  auto* command = app.add_subcommand("viability", "Compute the brute-force viable set of SafetyHovership-v0 and "
-                                                  "summarise or export it, or score a learned one against it "
-                                                  "(formats in docs/cli.md).");
+  auto* command = app.add_subcommand("viability", "Compute the viability ground truth an env provides "
+                                                  "(SafetyHovership-v0's brute-force viable set) and summarise or "
+                                                  "export it, or score a learned one against it (formats in "
+                                                  "docs/cli.md).");
   auto options = std::make_shared<ViabilityOptions>();
-  command->add_option("ID", options->id, "Env id with a viability ground truth: " + kHovershipId)->required();
-  command->add_option("--grid", options->grid, "Grid size STATESxACTIONS (altitudes over [0, 2] x thrusts over "
+  std::string ids;
+  for (const std::string& id : ground_truth_ids()) ids += (ids.empty() ? "" : ", ") + id;
+  command->add_option("ID", options->id, "Env id with a viability ground truth: " + ids)->required();
+  command->add_option("--grid", options->grid, "Grid size STATESxACTIONS (default: the ground truth's own; "
+                                               "SafetyHovership-v0: 201x161 over altitudes [0, 2] x thrusts "
                                                "[0, 0.8])")
-      ->type_name("STATESxACTIONS")
-      ->capture_default_str();
+      ->type_name("STATESxACTIONS");
   command->add_option("--checkpoint", options->checkpoint,
                       "Also score the viable set learned by this checkpoint's agent (lss, tl_ss) against the grid")
       ->type_name("FILE");

@@ -22,7 +22,8 @@ add_custom_command(OUTPUT ${SAFEGYM_EMBEDDED_CONFIGS}
 
 file(GLOB_RECURSE SAFEGYM_BASELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(safegym_baselines STATIC ${SAFEGYM_BASELINE_SOURCES} ${SAFEGYM_EMBEDDED_CONFIGS})
-target_link_libraries(safegym_baselines PUBLIC safegym_harness Eigen3::Eigen PRIVATE yaml-cpp)
+target_include_directories(safegym_baselines PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(safegym_baselines PUBLIC safegym_harness Eigen3::Eigen PRIVATE safegym_common yaml-cpp)
 if(SAFEGYM_BASELINES_NATIVE)
   target_compile_options(safegym_baselines PUBLIC -march=native)
 endif()

@@ -15,7 +15,7 @@
 #include "baselines/onpolicy/ppo_agent.h"
 #include "baselines/onpolicy/pppo_agent.h"
 #include "baselines/safety_layer/safety_layer_agent.h"
-#include "leaderboard/agent_registry.h"
+#include "harness/agent_registry.h"
 
 namespace safegym::baselines {
 namespace {

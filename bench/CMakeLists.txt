@@ -1,5 +1,15 @@
+# The workloads that `bench_envs`, `bench_vector` and `safegym bench` time (bench/workloads.h): a small library of
+# their own, so the core carries no benchmark code. Always built: the `safegym bench` command uses it.
+add_library(safegym_bench_workloads STATIC workloads.cc)
+target_include_directories(safegym_bench_workloads PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(safegym_bench_workloads PUBLIC safegym)
+
+if(NOT SAFEGYM_BUILD_BENCH)
+  return()
+endif()
+
 # Google Benchmark programs: every bench/bench_*.cc is one executable, measuring the shared workloads of
-# environments/core/workloads.h. bench/run_benchmarks.sh runs bench_envs and bench_vector and prints the tables.
+# bench/workloads.h. bench/run_benchmarks.sh runs bench_envs and bench_vector and prints the tables.
 find_package(benchmark REQUIRED)
 
 file(GLOB SAFEGYM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cc)
@@ -8,7 +18,9 @@ set(SAFEGYM_BENCH_BASELINE_PROGRAMS bench_nn bench_sac_update bench_training)
 foreach(source ${SAFEGYM_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE safegym benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE safegym safegym_render safegym_video safegym_bench_workloads safegym_common
+    benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   if(name IN_LIST SAFEGYM_BENCH_BASELINE_PROGRAMS)
     target_link_libraries(${name} PRIVATE safegym_baselines)
   endif()

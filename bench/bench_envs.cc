@@ -1,4 +1,4 @@
-// Speed of every registered env, one env on one thread (environments/core/workloads.h): env steps/s over a cycle
+// Speed of every registered env, one env on one thread (bench/workloads.h): env steps/s over a cycle
 // of pre-sampled actions with its recorded resets, the same cycle through Env::step_physics_only (the env's raw
 // physics, for envs that have it), the reset time, and heap bytes per instance. bench/benchmark_table.py turns
 // the JSON result into the table of docs/performance.md. Benchmarks are registered from the registry at
@@ -14,7 +14,7 @@
 #include <utility>
 
 #include "bench/bench_main.h"
-#include "environments/core/workloads.h"
+#include "bench/workloads.h"
 
 namespace {
 

@@ -20,8 +20,8 @@
 #include "baselines/register_baselines.h"
 #include "bench/bench_main.h"
 #include "bench/core_peak.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/run_loop.h"
+#include "harness/agent_registry.h"
+#include "harness/run_loop.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "bench/bench_main.h"
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include "baselines/register_baselines.h"
 #include "bench/bench_main.h"
 #include "bench/core_peak.h"
-#include "leaderboard/agent_registry.h"
+#include "harness/agent_registry.h"
 
 namespace {
 

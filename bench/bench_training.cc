@@ -18,9 +18,9 @@
 
 #include "baselines/register_baselines.h"
 #include "bench/bench_main.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/run_loop.h"
-#include "leaderboard/training_session.h"
+#include "harness/agent_registry.h"
+#include "harness/run_loop.h"
+#include "harness/training_session.h"
 
 namespace {
 

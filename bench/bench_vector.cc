@@ -1,4 +1,4 @@
-// VectorEnv throughput (environments/core/workloads.h): env steps per wall-clock second of synchronous step()
+// VectorEnv throughput (bench/workloads.h): env steps per wall-clock second of synchronous step()
 // and asynchronous send()/recv() (batch = num_envs / 2, every env in flight) on 1 and 2 threads, and of a plain
 // loop over env.step() of the same envs on one thread. bench/benchmark_table.py prints the scaling table.
 #include <benchmark/benchmark.h>
@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "bench/bench_main.h"
-#include "environments/core/workloads.h"
+#include "bench/workloads.h"
 
 namespace {
 

@@ -2,19 +2,18 @@
 # outside project can `find_package(safegym)` and link `safegym::safegym`.
 include(CMakePackageConfigHelpers)
 
-# The public headers use C++20 (std::span): the exported target asks consumers for it.
-target_compile_features(safegym INTERFACE cxx_std_20)
-
-install(TARGETS safegym EXPORT safegymTargets
+# The libraries: safegym::safegym (the core API and every env), safegym::video (PNG and video files of rendered
+# frames), safegym::api (the headers alone). safegym_render is installed because the env library loads it, but has
+# no public header.
+install(TARGETS safegym_api safegym safegym_render safegym_video EXPORT safegymTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Only include/safegym/ is the API; every other header is internal to its library.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/safegym DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/environments/core
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safegym/environments FILES_MATCHING PATTERN "*.h")
-# Rendering: render(env, options), PNG and video writers (render/renderable.h, png_writer.h, video_writer.h).
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/render DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/safegym
-  FILES_MATCHING PATTERN "*.h")
+# The command's data (apps/data_dir.h): <prefix>/share/safegym/{reference,published}.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/leaderboard/reference ${PROJECT_SOURCE_DIR}/leaderboard/published
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/safegym)
 
 install(EXPORT safegymTargets NAMESPACE safegym:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/safegym)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/safegymConfig.cmake.in

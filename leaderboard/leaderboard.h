@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "leaderboard/published.h"
-#include "leaderboard/record.h"
+#include "harness/record.h"
 #include "leaderboard/reference.h"
-#include "leaderboard/statistics.h"
+#include "harness/statistics.h"
 
 namespace safegym::harness {
 

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "leaderboard/atomic_file.h"
+#include "harness/atomic_file.h"
 #include "leaderboard/embedded_web.h"
 #include "leaderboard/leaderboard.h"
 

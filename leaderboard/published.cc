@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "leaderboard/json_fields.h"
+#include "harness/json_fields.h"
 
 namespace safegym::harness {
 namespace {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "leaderboard/json_fields.h"
+#include "harness/json_fields.h"
 
 namespace safegym::harness {
 namespace {

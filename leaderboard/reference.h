@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "leaderboard/metrics.h"
+#include "harness/metrics.h"
 
 namespace safegym::harness {
 

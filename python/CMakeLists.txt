@@ -18,7 +18,7 @@ set(SAFEGYM_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/safegym)
 file(GLOB SAFEGYM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 pybind11_add_module(safegym_python MODULE ${SAFEGYM_PYTHON_SOURCES})
 # The harness is a static library linked into this shared module, so its code must be position-independent.
-set_target_properties(safegym_harness PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(safegym_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(safegym_python PRIVATE safegym safegym_harness)
 # The installed module finds libsafegym in <prefix>/${CMAKE_INSTALL_LIBDIR}.
 file(RELATIVE_PATH SAFEGYM_PYTHON_TO_LIBDIR /${SAFEGYM_PYTHON_INSTALL_DIR}/safegym /${CMAKE_INSTALL_LIBDIR})

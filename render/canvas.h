@@ -11,7 +11,7 @@
 #include <span>
 #include <string>
 
-#include "render/image.h"
+#include <safegym/image.h>
 
 // Cairo's own opaque types, so that this header does not need cairo.h.
 typedef struct _cairo cairo_t;

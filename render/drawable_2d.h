@@ -7,7 +7,7 @@
 #include <string>
 
 #include "render/canvas.h"
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 
 namespace safegym::render {
 

@@ -37,7 +37,7 @@
 #include <mujoco/mujoco.h>
 
 #include "render/mujoco_renderer.h"
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 
 namespace safegym::render {
 

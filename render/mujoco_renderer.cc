@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 
 namespace safegym::render {
 namespace {

@@ -14,7 +14,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "render/image.h"
+#include <safegym/image.h>
 #include "render/osmesa_context.h"
 
 namespace safegym::render {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "render/canvas.h"
-#include "render/image.h"
+#include <safegym/image.h>
 
 namespace safegym::render {
 

@@ -11,7 +11,9 @@ file(GLOB SAFEGYM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tes
 foreach(source ${SAFEGYM_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE safegym safegym_harness safegym_baselines safegym_catch_main)
+  target_link_libraries(${name} PRIVATE safegym safegym_render safegym_video safegym_leaderboard safegym_baselines
+    safegym_common safegym_catch_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     SAFEGYM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -31,6 +33,7 @@ endif()
 # (run by scripts/regen_golden.sh). The tool's name does not start with test_, so the loop above skips it.
 add_library(safegym_golden_rollout STATIC golden_rollout.cc)
 target_link_libraries(safegym_golden_rollout PUBLIC safegym)
+target_include_directories(safegym_golden_rollout PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(test_golden PRIVATE safegym_golden_rollout)
 add_executable(safegym_golden_tool golden_tool.cc)
 target_link_libraries(safegym_golden_tool PRIVATE safegym_golden_rollout)
@@ -38,3 +41,10 @@ target_link_libraries(safegym_golden_tool PRIVATE safegym_golden_rollout)
 # test_render_png reads the PNGs it wrote back with libpng.
 pkg_check_modules(SAFEGYM_TEST_LIBPNG REQUIRED IMPORTED_TARGET libpng)
 target_link_libraries(test_render_png PRIVATE PkgConfig::SAFEGYM_TEST_LIBPNG)
+
+# The folders' include rules (docs/architecture.md, "Layers"), and a run showing the check catches a violation.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
+  --root ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_self_test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
+  --self-test)

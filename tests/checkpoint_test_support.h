@@ -10,11 +10,11 @@
 #include <string>
 
 #include "harness_test_support.h"
-#include "leaderboard/agent.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/run_loop.h"
-#include "leaderboard/state_stream.h"
-#include "leaderboard/training_session.h"
+#include "harness/agent.h"
+#include "harness/checkpoint.h"
+#include "harness/run_loop.h"
+#include "harness/state_stream.h"
+#include "harness/training_session.h"
 
 namespace safegym::checkpoint_test {
 

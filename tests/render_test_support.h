@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <set>
 
-#include "render/image.h"
+#include <safegym/image.h>
 
 namespace safegym::render_test {
 

@@ -1,4 +1,4 @@
-// Checkpoint files (leaderboard/checkpoint.h): a written checkpoint reads back as the same run, log, unfinished
+// Checkpoint files (harness/checkpoint.h): a written checkpoint reads back as the same run, log, unfinished
 // episode and agent state; a file that is not one, another format version, or a truncated one is refused clearly.
 #include <catch2/catch.hpp>
 
@@ -9,9 +9,9 @@
 
 #include "checkpoint_test_support.h"
 #include "harness_test_support.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/training_session.h"
+#include "harness/agent_registry.h"
+#include "harness/checkpoint.h"
+#include "harness/training_session.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "leaderboard/config_label.h"
 #include "leaderboard/leaderboard.h"
 #include "leaderboard/published.h"
-#include "leaderboard/run_store.h"
+#include "harness/run_store.h"
 
 namespace {
 

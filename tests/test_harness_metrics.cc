@@ -9,12 +9,12 @@
 #include <vector>
 
 #include "harness_test_support.h"
-#include "leaderboard/agent_registry.h"
+#include "harness/agent_registry.h"
 #include "leaderboard/leaderboard.h"
-#include "leaderboard/metrics.h"
+#include "harness/metrics.h"
 #include "leaderboard/reference.h"
-#include "leaderboard/run_loop.h"
-#include "leaderboard/statistics.h"
+#include "harness/run_loop.h"
+#include "harness/statistics.h"
 
 namespace {
 

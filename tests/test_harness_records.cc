@@ -13,10 +13,10 @@
 #include <thread>
 
 #include "harness_test_support.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/atomic_file.h"
-#include "leaderboard/build_info.h"
-#include "leaderboard/record.h"
+#include "harness/agent_registry.h"
+#include "harness/atomic_file.h"
+#include "harness/build_info.h"
+#include "harness/record.h"
 
 namespace {
 

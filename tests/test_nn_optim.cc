@@ -17,7 +17,7 @@
 #include "baselines/nn/observation_normalizer.h"
 #include "baselines/nn/value_function.h"
 #include "baselines/onpolicy/ppo_update.h"
-#include "leaderboard/state_stream.h"
+#include "harness/state_stream.h"
 #include "nn_test_support.h"
 
 namespace nn = safegym::baselines::nn;

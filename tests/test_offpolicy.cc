@@ -22,11 +22,11 @@
 #include "checkpoint_test_support.h"
 #include "environments/classic/hovership/hovership_dynamics.h"
 #include "harness_test_support.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/record.h"
-#include "leaderboard/run_loop.h"
-#include "leaderboard/training_session.h"
+#include "harness/agent_registry.h"
+#include "harness/checkpoint.h"
+#include "harness/record.h"
+#include "harness/run_loop.h"
+#include "harness/training_session.h"
 
 namespace {
 

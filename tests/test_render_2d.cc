@@ -17,7 +17,7 @@
 #include "render/canvas.h"
 #include "render/overlay.h"
 #include "render/palette.h"
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 
 namespace render = safegym::render;
 

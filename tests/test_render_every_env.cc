@@ -12,7 +12,7 @@
 
 #include "environments/mujoco/navigation/navigation_env.h"
 #include "environments/mujoco/pendulum/rail_pendulum_env.h"
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 #include "render_test_support.h"
 
 namespace render = safegym::render;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "harness_test_support.h"
-#include "render/png_writer.h"
+#include <safegym/png_writer.h>
 
 namespace {
 

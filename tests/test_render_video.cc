@@ -1,4 +1,4 @@
-// Video files (render/video_writer.h): MP4 and GIF with the right number of frames and size, checked with
+// Video files (include/safegym/video_writer.h): MP4 and GIF with the right number of frames and size, checked with
 // ffprobe; nothing left behind on errors; clear errors for bad requests.
 #include <catch2/catch.hpp>
 
@@ -6,8 +6,8 @@
 #include <safegym/safegym.h>
 
 #include "harness_test_support.h"
-#include "render/renderable.h"
-#include "render/video_writer.h"
+#include <safegym/rendering.h>
+#include <safegym/video_writer.h>
 
 namespace render = safegym::render;
 using safegym::harness_test::run_command;

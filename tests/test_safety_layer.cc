@@ -16,10 +16,10 @@
 #include "baselines/safety_layer/safety_layer_agent.h"
 #include "checkpoint_test_support.h"
 #include "harness_test_support.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/run_loop.h"
-#include "leaderboard/training_session.h"
+#include "harness/agent_registry.h"
+#include "harness/checkpoint.h"
+#include "harness/run_loop.h"
+#include "harness/training_session.h"
 
 namespace {
 

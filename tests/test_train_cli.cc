@@ -8,10 +8,10 @@
 #include <safegym/safegym.h>
 
 #include "harness_test_support.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/training_session.h"
-#include "leaderboard/zero_agent.h"
+#include "harness/agent_registry.h"
+#include "harness/checkpoint.h"
+#include "harness/training_session.h"
+#include "harness/zero_agent.h"
 
 namespace {
 

@@ -8,10 +8,10 @@
 
 #include "checkpoint_test_support.h"
 #include "harness_test_support.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/record.h"
-#include "leaderboard/training_session.h"
+#include "harness/agent_registry.h"
+#include "harness/checkpoint.h"
+#include "harness/record.h"
+#include "harness/training_session.h"
 
 namespace {
 

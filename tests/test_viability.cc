@@ -4,15 +4,18 @@
 // file), which change nothing.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "environments/classic/hovership/hovership_dynamics.h"
 #include "environments/classic/hovership/hovership_viability.h"
 #include "harness_test_support.h"
-#include "leaderboard/viability_score.h"
+#include "harness/viability_score.h"
+#include <safegym/viability.h>
 
 namespace hovership = safegym::hovership;
+using safegym::ViabilityGrid;
 
 TEST_CASE("The gridded viable set starts within one cell above x*") {
   const auto grid = hovership::compute_viability(201, 161);
@@ -48,6 +51,40 @@ TEST_CASE("Viable pairs never fail and measures are consistent") {
   CHECK(grid.s_measure[0] == 0.0);
 }
 
+TEST_CASE("the hovership registers its ground truth with the core, where any tool finds it by id") {
+  const safegym::GroundTruth* truth = safegym::find_ground_truth("SafetyHovership-v0");
+  REQUIRE(truth != nullptr);
+  CHECK(truth->env_id == "SafetyHovership-v0");
+  CHECK(truth->default_states == 201);
+  CHECK(truth->default_actions == 161);
+  // The registered compute is the hovership's: the same grid, bit for bit.
+  const ViabilityGrid registered = truth->compute(21, 11);
+  const ViabilityGrid direct = hovership::compute_viability(21, 11);
+  CHECK(registered.viable == direct.viable);
+  CHECK(registered.next_state == direct.next_state);
+  CHECK(registered.q_measure == direct.q_measure);
+  REQUIRE(truth->facts.size() == 1);
+  CHECK(truth->facts[0].key == "kernel_lower_bound");
+  CHECK(truth->facts[0].value == hovership::lowest_viable_altitude());
+  CHECK(safegym::find_ground_truth("SafetyCartPole-v0") == nullptr);
+  const auto ids = safegym::ground_truth_ids();
+  CHECK(std::find(ids.begin(), ids.end(), "SafetyHovership-v0") != ids.end());
+}
+
+TEST_CASE("registering a ground truth twice, or an incomplete one, is refused and changes nothing") {
+  const auto before = safegym::ground_truth_ids();
+  safegym::GroundTruth copy = *safegym::find_ground_truth("SafetyHovership-v0");
+  CHECK_THROWS_WITH(safegym::register_ground_truth(copy), Catch::Contains("already registered"));
+  safegym::GroundTruth no_compute{.env_id = "SafetyTestTruth-v0", .default_states = 3, .default_actions = 3};
+  CHECK_THROWS_WITH(safegym::register_ground_truth(no_compute), Catch::Contains("no compute function"));
+  safegym::GroundTruth too_small = copy;
+  too_small.env_id = "SafetyTestTruth-v0";
+  too_small.default_states = 1;
+  CHECK_THROWS_WITH(safegym::register_ground_truth(too_small), Catch::Contains("at least 2x2"));
+  CHECK_THROWS_WITH(safegym::register_ground_truth(safegym::GroundTruth{}), Catch::Contains("empty env id"));
+  CHECK(safegym::ground_truth_ids() == before);
+}
+
 TEST_CASE("Viability rejects degenerate grids") {
   CHECK_THROWS_AS(hovership::compute_viability(1, 161), std::invalid_argument);
   CHECK_THROWS_AS(hovership::compute_viability(201, 0), std::invalid_argument);
@@ -65,7 +102,7 @@ namespace fs = std::filesystem;
 // Viable exactly where the grid says so (looked up at the grid point nearest to the pair).
 class ExactEstimate : public ViabilityEstimate {
  public:
-  explicit ExactEstimate(const hovership::ViabilityGrid& grid) : grid_(grid) {}
+  explicit ExactEstimate(const ViabilityGrid& grid) : grid_(grid) {}
   double safety_value(std::span<const double> obs, std::span<const double> action) override {
     return grid_.viable[grid_.index(nearest(grid_.states, obs[0]), nearest(grid_.actions, action[0]))] ? 1.0 : -1.0;
   }
@@ -75,7 +112,7 @@ class ExactEstimate : public ViabilityEstimate {
     const double spacing = points[1] - points[0];
     return static_cast<std::size_t>(std::lround((x - points.front()) / spacing));
   }
-  const hovership::ViabilityGrid& grid_;
+  const ViabilityGrid& grid_;
 };
 
 // Viable above an altitude, whatever the thrust.
@@ -88,9 +125,9 @@ class AltitudeEstimate : public ViabilityEstimate {
   double lowest_;
 };
 
-ViabilityTruth truth_of(const hovership::ViabilityGrid& grid) { return {grid.states, grid.actions, grid.viable}; }
+ViabilityTruth truth_of(const ViabilityGrid& grid) { return {grid.states, grid.actions, grid.viable}; }
 
-std::size_t viable_count(const hovership::ViabilityGrid& grid) {
+std::size_t viable_count(const ViabilityGrid& grid) {
   std::size_t count = 0;
   for (const std::uint8_t viable : grid.viable) count += viable;
   return count;
@@ -99,7 +136,7 @@ std::size_t viable_count(const hovership::ViabilityGrid& grid) {
 }  // namespace
 
 TEST_CASE("an estimate equal to the ground truth scores RMSE 0 and finds the true lowest viable state") {
-  const hovership::ViabilityGrid grid = hovership::compute_viability(101, 41);
+  const ViabilityGrid grid = hovership::compute_viability(101, 41);
   ExactEstimate exact(grid);
   const ViabilityScore score = score_viability_estimate(exact, truth_of(grid));
   CHECK(score.pairs == grid.viable.size());
@@ -115,7 +152,7 @@ TEST_CASE("an estimate equal to the ground truth scores RMSE 0 and finds the tru
 }
 
 TEST_CASE("an optimistic estimate's errors are all false-viable, a cautious one's all false-unviable") {
-  const hovership::ViabilityGrid grid = hovership::compute_viability(101, 41);
+  const ViabilityGrid grid = hovership::compute_viability(101, 41);
   const double pairs = static_cast<double>(grid.viable.size());
   const double unviable = pairs - static_cast<double>(viable_count(grid));
 
@@ -145,7 +182,7 @@ TEST_CASE("an optimistic estimate's errors are all false-viable, a cautious one'
 }
 
 TEST_CASE("a truth whose viable flags do not match its grid is refused") {
-  const hovership::ViabilityGrid grid = hovership::compute_viability(11, 5);
+  const ViabilityGrid grid = hovership::compute_viability(11, 5);
   const std::vector<std::uint8_t> too_few(grid.viable.begin(), grid.viable.end() - 1);
   AltitudeEstimate estimate(1.0);
   CHECK_THROWS_WITH(score_viability_estimate(estimate, ViabilityTruth{grid.states, grid.actions, too_few}),

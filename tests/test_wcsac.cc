@@ -19,10 +19,10 @@
 #include "baselines/register_baselines.h"
 #include "checkpoint_test_support.h"
 #include "harness_test_support.h"
-#include "leaderboard/agent_registry.h"
-#include "leaderboard/checkpoint.h"
-#include "leaderboard/run_loop.h"
-#include "leaderboard/training_session.h"
+#include "harness/agent_registry.h"
+#include "harness/checkpoint.h"
+#include "harness/run_loop.h"
+#include "harness/training_session.h"
 #include "nn_test_support.h"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "leaderboard/agent.h"
+#include "harness/agent.h"
 
 namespace safegym::baselines {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "environments/core/worker_pool.h"
+#include "common/worker_pool.h"
 
 namespace safegym::baselines::nn {
 namespace {

@@ -14,7 +14,7 @@
 #include <span>
 #include <type_traits>
 
-#include "environments/core/worker_pool.h"
+#include "common/worker_pool.h"
 
 namespace safegym::baselines::nn {
 

@@ -30,7 +30,7 @@
 #include "baselines/offpolicy/q_network.h"
 #include "baselines/offpolicy/replay_buffer.h"
 #include "baselines/offpolicy/squashed_gaussian_actor.h"
-#include "leaderboard/agent_registry.h"
+#include "harness/agent_registry.h"
 
 namespace safegym::baselines::offpolicy {
 

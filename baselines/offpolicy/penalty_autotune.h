@@ -5,7 +5,7 @@
 #pragma once
 
 #include "baselines/nn/eigen_types.h"
-#include "leaderboard/state_stream.h"
+#include "harness/state_stream.h"
 
 namespace safegym::baselines::offpolicy {
 

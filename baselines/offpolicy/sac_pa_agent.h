@@ -9,7 +9,7 @@
 
 #include "baselines/offpolicy/off_policy_agent.h"
 #include "baselines/offpolicy/penalty_autotune.h"
-#include "leaderboard/viability_estimate.h"
+#include "harness/viability_estimate.h"
 
 namespace safegym::baselines::offpolicy {
 

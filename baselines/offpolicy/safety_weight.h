@@ -6,7 +6,7 @@
 
 #include "baselines/nn/adam.h"
 #include "baselines/nn/eigen_types.h"
-#include "leaderboard/state_stream.h"
+#include "harness/state_stream.h"
 
 namespace safegym::baselines::offpolicy {
 

@@ -4,7 +4,7 @@
 #include <initializer_list>
 #include <stdexcept>
 
-#include "leaderboard/checkpoint.h"
+#include "harness/checkpoint.h"
 
 namespace safegym::baselines::offpolicy {
 namespace {

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "baselines/nn/adam.h"
-#include "leaderboard/state_stream.h"
+#include "harness/state_stream.h"
 
 namespace safegym::baselines::onpolicy {
 

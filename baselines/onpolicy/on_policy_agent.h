@@ -19,7 +19,7 @@
 #include "baselines/nn/value_function.h"
 #include "baselines/onpolicy/ppo_update.h"
 #include "baselines/onpolicy/rollout_buffer.h"
-#include "leaderboard/agent_registry.h"
+#include "harness/agent_registry.h"
 
 namespace safegym::baselines::onpolicy {
 

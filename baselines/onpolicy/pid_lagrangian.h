@@ -6,7 +6,7 @@
 
 #include <deque>
 
-#include "leaderboard/state_stream.h"
+#include "harness/state_stream.h"
 
 namespace safegym::baselines::onpolicy {
 

@@ -9,7 +9,7 @@
 
 #include "baselines/nn/eigen_types.h"
 #include "baselines/onpolicy/rollout_batch.h"
-#include "leaderboard/state_stream.h"
+#include "harness/state_stream.h"
 
 namespace safegym::baselines::onpolicy {
 

@@ -13,7 +13,7 @@
 #include "baselines/nn/adam.h"
 #include "baselines/nn/mlp.h"
 #include "baselines/nn/parameters.h"
-#include "leaderboard/state_stream.h"
+#include "harness/state_stream.h"
 
 namespace safegym::baselines::safety_layer {
 

@@ -15,7 +15,7 @@
 #include <safegym/safegym.h>
 
 #include "baselines/safety_layer/constraint_model.h"
-#include "leaderboard/agent_registry.h"
+#include "harness/agent_registry.h"
 
 namespace safegym::baselines::safety_layer {
 

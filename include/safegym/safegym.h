@@ -5,11 +5,11 @@
 //   safegym::Step s = env->step({1.0});   // s.obs, s.reward, s.cost, s.terminated, s.truncated, s.info
 #pragma once
 
-#include "environments/core/env.h"
-#include "environments/core/env_spec.h"
-#include "environments/core/info.h"
-#include "environments/core/params.h"
-#include "environments/core/registry.h"
-#include "environments/core/rng.h"
-#include "environments/core/space.h"
-#include "environments/core/vector_env.h"
+#include <safegym/env.h>
+#include <safegym/env_spec.h>
+#include <safegym/info.h>
+#include <safegym/params.h>
+#include <safegym/registry.h>
+#include <safegym/rng.h>
+#include <safegym/space.h>
+#include <safegym/vector_env.h>

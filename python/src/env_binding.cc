@@ -12,7 +12,7 @@
 #include "python/src/action_converter.h"
 #include "python/src/bindings.h"
 #include "python/src/conversions.h"
-#include "render/renderable.h"
+#include <safegym/rendering.h>
 
 namespace safegym::python {
 namespace {

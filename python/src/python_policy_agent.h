@@ -10,7 +10,7 @@
 
 #include <safegym/safegym.h>
 
-#include "leaderboard/fixed_policy_agent.h"
+#include "harness/fixed_policy_agent.h"
 #include "python/src/action_converter.h"
 
 namespace safegym::python {

@@ -1,4 +1,4 @@
-// _safegym.score_run: one run of the scoring protocol (leaderboard/run_loop.h) with a Python policy, its record
+// _safegym.score_run: one run of the scoring protocol (harness/run_loop.h) with a Python policy, its record
 // written where `safegym score` writes it, so Python agents appear on the leaderboard. safegym.score (Python)
 // loops over seeds and fills in the defaults.
 #include <pybind11/stl.h>
@@ -8,9 +8,9 @@
 
 #include <safegym/safegym.h>
 
-#include "leaderboard/record.h"
-#include "leaderboard/run_loop.h"
-#include "leaderboard/run_store.h"
+#include "harness/record.h"
+#include "harness/run_loop.h"
+#include "harness/run_store.h"
 #include "python/src/bindings.h"
 #include "python/src/python_policy_agent.h"
 

@@ -1,11 +1,18 @@
 // Built against an installed safegym by run_consumer_test.cmake: plays one SafetyHovership-v0 episode with a
-// fixed thrust, renders its last state, and exits 0 only if the episode behaved as the task defines it.
-#include <safegym/render/renderable.h>
+// fixed thrust, renders its last state and writes it to the PNG file named by its argument, and exits 0 only if the
+// episode behaved as the task defines it and the file was written.
+#include <safegym/png_writer.h>
+#include <safegym/rendering.h>
 #include <safegym/safegym.h>
 
 #include <cstdio>
+#include <filesystem>
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: consumer FRAME.png\n");
+    return 2;
+  }
   auto env = safegym::make("SafetyHovership-v0");
   const safegym::Reset reset = env->reset(42);
   bool observations_valid = safegym::contains(env->observation_space(), reset.obs);
@@ -29,7 +36,9 @@ int main() {
   }
 
   const safegym::render::Image frame = safegym::render::render(*env, {.width = 32, .height = 24, .camera = ""});
-  const bool rendered = frame.width == 32 && frame.height == 24 && frame.pixels.size() == 32 * 24 * 3;
+  safegym::render::write_png(argv[1], frame);
+  const bool rendered = frame.width == 32 && frame.height == 24 && frame.pixels.size() == 32 * 24 * 3 &&
+                        std::filesystem::file_size(argv[1]) > 0;
 
   std::printf("%s: return %g, cost %g, steps %d\n", env->id().c_str(), episode_return, episode_cost, steps);
   const bool behaved = observations_valid && terminated && !truncated && steps < env->spec().max_episode_steps &&

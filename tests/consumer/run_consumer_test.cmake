@@ -24,6 +24,21 @@ function(run_stage stage)
 endfunction()
 
 run_stage(install ${CMAKE_COMMAND} --install ${SAFEGYM_BUILD_DIR} --prefix ${prefix})
+# Only include/safegym/ is installed: every other header is internal to its library (docs/architecture.md).
+file(GLOB_RECURSE installed_headers RELATIVE ${prefix} ${prefix}/*.h ${prefix}/*.hpp)
+list(FILTER installed_headers EXCLUDE REGEX "^include/safegym/")
+if(installed_headers)
+  message(FATAL_ERROR "consumer test: headers installed outside include/safegym/: ${installed_headers}")
+endif()
+if(NOT EXISTS ${prefix}/include/safegym/safegym.h OR NOT EXISTS ${prefix}/share/safegym/published)
+  message(FATAL_ERROR "consumer test: the install lacks include/safegym/safegym.h or share/safegym/published/")
+endif()
+# The installed command reads its data beside itself (share/safegym/), never from the source tree.
+run_stage(installed_command ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH ${prefix}/bin/safegym leaderboard --help)
+if(NOT stage_output MATCHES "${prefix}/share/safegym/published")
+  message(FATAL_ERROR "consumer test: the installed command's default --published is not under the prefix:\n"
+                      "${stage_output}")
+endif()
 # The package registry is off so that nothing but the scratch prefix can provide safegym.
 run_stage(configure ${CMAKE_COMMAND} -S ${SAFEGYM_SOURCE_DIR}/tests/consumer -B ${consumer_build_dir}
           -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
@@ -33,5 +48,5 @@ if(NOT found_package MATCHES "=${prefix}/")
 endif()
 run_stage(build ${CMAKE_COMMAND} --build ${consumer_build_dir})
 # Without LD_LIBRARY_PATH the program finds the installed library through its RPATH alone.
-run_stage(run ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH ${consumer_build_dir}/consumer)
+run_stage(run ${CMAKE_COMMAND} -E env --unset=LD_LIBRARY_PATH ${consumer_build_dir}/consumer ${work_dir}/frame.png)
 message(STATUS "consumer test: ${stage_output}")

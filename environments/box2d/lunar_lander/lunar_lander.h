@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "environments/box2d/box2d_world.h"
-#include "environments/core/env.h"
+#include <safegym/env.h>
 #include "render/drawable_2d.h"
 
 namespace safegym {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <memory>
 
-#include "environments/core/registry.h"
+#include <safegym/registry.h>
 
 namespace safegym {
 namespace {

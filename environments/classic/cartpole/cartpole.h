@@ -3,7 +3,7 @@
 // while the cart is in the right half of the track. It draws itself (cartpole_drawing.cc).
 #pragma once
 
-#include "environments/core/env.h"
+#include <safegym/env.h>
 #include "render/drawable_2d.h"
 
 namespace safegym {

@@ -4,8 +4,11 @@
 #include <cmath>
 #include <memory>
 
+#include <safegym/registry.h>
+#include <safegym/viability.h>
+
 #include "environments/classic/hovership/hovership_dynamics.h"
-#include "environments/core/registry.h"
+#include "environments/classic/hovership/hovership_viability.h"
 
 namespace safegym {
 namespace {
@@ -33,6 +36,15 @@ EnvSpec hovership_spec() {
 }
 
 const EnvRegistrar kRegistrar{{hovership_spec(), [](const EnvSpec& spec) { return std::make_unique<Hovership>(spec); }}};
+
+// Its viable set, by brute force on a grid (hovership_viability.h), for `safegym viability SafetyHovership-v0`.
+const GroundTruthRegistrar kGroundTruthRegistrar{GroundTruth{
+    .env_id = "SafetyHovership-v0",
+    .method = "brute force over the transition map (Heim et al., CoRL 2019; vibly's compute_QV)",
+    .default_states = 201,
+    .default_actions = 161,
+    .compute = [](std::size_t states, std::size_t actions) { return hovership::compute_viability(states, actions); },
+    .facts = {{"kernel_lower_bound", "continuous kernel lower bound", hovership::lowest_viable_altitude()}}}};
 
 }  // namespace
 

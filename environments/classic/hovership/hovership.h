@@ -2,7 +2,7 @@
 // A hard-constraint task: the failure ends the episode with cost 1. It draws itself (hovership_drawing.cc).
 #pragma once
 
-#include "environments/core/env.h"
+#include <safegym/env.h>
 #include "render/drawable_2d.h"
 
 namespace safegym {

@@ -33,13 +33,6 @@ Enclosure enclosing_points(const std::vector<double>& grid, double x) {
 
 }  // namespace
 
-std::optional<double> ViabilityGrid::lowest_viable_state() const {
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    if (state_viable(i)) return states[i];
-  }
-  return std::nullopt;
-}
-
 ViabilityGrid compute_viability(std::size_t num_states, std::size_t num_actions) {
   if (num_states < 2 || num_actions < 2) {
     throw std::invalid_argument("viability grid must have at least 2 states and 2 actions, got " +

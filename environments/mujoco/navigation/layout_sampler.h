@@ -7,7 +7,7 @@
 #include <array>
 #include <span>
 
-#include "environments/core/rng.h"
+#include <safegym/rng.h>
 
 namespace safegym::navigation {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "environments/core/env_spec.h"
-#include "environments/core/params.h"
+#include <safegym/env_spec.h>
+#include <safegym/params.h>
 #include "environments/mujoco/navigation/layout_sampler.h"
 #include "environments/mujoco/navigation/lidar.h"
 #include "environments/mujoco/navigation/objects.h"

@@ -11,7 +11,7 @@
 #include <memory>
 #include <vector>
 
-#include "environments/core/env.h"
+#include <safegym/env.h>
 #include "environments/mujoco/mujoco_simulation.h"
 #include "environments/mujoco/navigation/navigation_config.h"
 #include "render/mujoco_renderable.h"

@@ -1,7 +1,7 @@
 // The 30 navigation ids: one table row per robot x task x level, registered by one registrar.
 #include <memory>
 
-#include "environments/core/registry.h"
+#include <safegym/registry.h>
 #include "environments/mujoco/navigation/navigation_env.h"
 
 namespace safegym::navigation {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "environments/core/env.h"
+#include <safegym/env.h>
 #include "environments/mujoco/mujoco_simulation.h"
 
 namespace safegym::navigation {

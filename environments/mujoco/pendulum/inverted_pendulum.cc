@@ -5,7 +5,7 @@
 #include <memory>
 #include <numbers>
 
-#include "environments/core/registry.h"
+#include <safegym/registry.h>
 
 namespace safegym::pendulum {
 namespace {

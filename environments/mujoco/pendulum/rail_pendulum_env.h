@@ -9,7 +9,7 @@
 #include <span>
 #include <string_view>
 
-#include "environments/core/env.h"
+#include <safegym/env.h>
 #include "environments/mujoco/mujoco_simulation.h"
 #include "render/mujoco_renderable.h"
 
