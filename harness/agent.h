@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "harness/state_archive.h"
 #include "harness/state_stream.h"
 
 namespace safegym::harness {
@@ -75,12 +76,14 @@ class Agent {
   virtual std::span<const double> act_batch(std::span<const double> obs, int num_envs, ActMode mode) = 0;
   // Called after every training step of the batch the last training act_batch() acted for (never in evaluation).
   virtual void observe_batch(const TransitionBatch& batch) = 0;
-  // Write and read back the agent's whole state: what it learned and, for a learning agent, everything its training
-  // continues from (optimizer moments, generators, partly filled buffers), so that a loaded agent evaluates
-  // identically and a resumed run equals an uninterrupted one. The harness wraps this in a checkpoint file that
-  // also names the agent and its config; load() is called on an agent built from that same name and config.
-  virtual void save(StateWriter& out) const = 0;
-  virtual void load(StateReader& in) = 0;
+  // The agent's whole state, one list for both directions (harness/state_archive.h): what it learned and, for a
+  // learning agent, everything its training continues from (optimizer moments, generators, partly filled buffers),
+  // so that a loaded agent evaluates identically and a resumed run equals an uninterrupted one. The harness wraps
+  // this in a checkpoint file that also names the agent and its config; it loads into an agent built from that
+  // same name and config.
+  virtual void serialize(StateArchive& archive) = 0;
+  void save(StateWriter& out) const { save_state(out, *this); }
+  void load(StateReader& in) { load_state(in, *this); }
   // Supervised agents (TL-SS) only: what the record reports beside the metrics. None for every other agent.
   virtual std::optional<SupervisionReport> supervision() const { return std::nullopt; }
 

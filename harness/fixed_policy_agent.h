@@ -9,9 +9,8 @@ namespace safegym::harness {
 class FixedPolicyAgent : public Agent {
  public:
   void observe_batch(const TransitionBatch&) override {}
-  void save(StateWriter& out) const override;
-  // Throws std::runtime_error naming the source if it was saved by a different agent or config.
-  void load(StateReader& in) override;
+  // The name and config; loading throws std::runtime_error naming the source if they are another agent's.
+  void serialize(StateArchive& archive) override;
 };
 
 }  // namespace safegym::harness

@@ -17,14 +17,9 @@ std::span<const double> RandomAgent::act_batch(std::span<const double>, int num_
   return actions_;
 }
 
-void RandomAgent::save(StateWriter& out) const {
-  FixedPolicyAgent::save(out);
-  out.write_rng(rng_);
-}
-
-void RandomAgent::load(StateReader& in) {
-  FixedPolicyAgent::load(in);
-  in.read_rng(rng_);
+void RandomAgent::serialize(StateArchive& archive) {
+  FixedPolicyAgent::serialize(archive);
+  archive.rng(rng_);
 }
 
 }  // namespace safegym::harness

@@ -22,8 +22,7 @@ class RandomAgent : public FixedPolicyAgent {
   std::string name() const override { return "random"; }
   Json config() const override { return Json::object(); }
   std::span<const double> act_batch(std::span<const double> obs, int num_envs, ActMode mode) override;
-  void save(StateWriter& out) const override;
-  void load(StateReader& in) override;
+  void serialize(StateArchive& archive) override;
 
  private:
   Space action_space_;

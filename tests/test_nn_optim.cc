@@ -22,6 +22,7 @@
 
 namespace nn = safegym::baselines::nn;
 namespace onpolicy = safegym::baselines::onpolicy;
+namespace harness = safegym::harness;
 using namespace safegym::nn_test;
 using safegym::Rng;
 
@@ -202,18 +203,20 @@ TEST_CASE("Adam, normalizer and policy parameters survive a checkpoint round tri
 
   std::stringstream stream;
   safegym::harness::StateWriter writer(stream);
-  adam.save(writer);
-  normalizer.save(writer);
-  nn::save_values(writer, policy.parameters().values);
+  harness::save_state(writer, adam);
+  harness::save_state(writer, normalizer);
+  harness::StateSaver saver(writer);
+  nn::serialize_values(saver, policy.parameters().values, "policy parameters");
 
   Rng other_rng(6);
   nn::GaussianPolicy<nn::Real> restored_policy(small_shape(3), 2, other_rng);
   nn::Adam<nn::Real> restored_adam(policy.parameters().size(), {.learning_rate = 0.5});
   nn::ObservationNormalizer restored_normalizer(3, true);
   safegym::harness::StateReader reader(stream, "test stream");
-  restored_adam.load(reader);
-  restored_normalizer.load(reader);
-  nn::load_values(reader, restored_policy.parameters().values, "policy parameters");
+  harness::load_state(reader, restored_adam);
+  harness::load_state(reader, restored_normalizer);
+  harness::StateLoader loader(reader);
+  nn::serialize_values(loader, restored_policy.parameters().values, "policy parameters");
 
   CHECK(restored_policy.parameters().values == policy.parameters().values);
   CHECK(restored_adam.learning_rate() == adam.learning_rate());
@@ -232,27 +235,29 @@ TEST_CASE("Adam, normalizer and policy parameters survive a checkpoint round tri
 TEST_CASE("Loading a checkpoint of another shape throws a runtime_error naming the mismatch") {
   std::stringstream stream;
   safegym::harness::StateWriter writer(stream);
-  nn::Adam<nn::Real>(10, {}).save(writer);
-  nn::save_values(writer, Vector<nn::Real>(Vector<nn::Real>::Zero(7)));
+  harness::save_state(writer, nn::Adam<nn::Real>(10, {}));
 
   safegym::harness::StateReader reader(stream, "test stream");
   nn::Adam<nn::Real> larger(11, {});
-  CHECK_THROWS_AS(larger.load(reader), std::runtime_error);
+  CHECK_THROWS_AS(harness::load_state(reader, larger), std::runtime_error);
 
   std::stringstream values_only;
   safegym::harness::StateWriter values_writer(values_only);
-  nn::save_values(values_writer, Vector<nn::Real>(Vector<nn::Real>::Zero(7)));
+  harness::StateSaver values_saver(values_writer);
+  Vector<nn::Real> seven = Vector<nn::Real>::Zero(7);
+  nn::serialize_values(values_saver, seven, "policy parameters");
   safegym::harness::StateReader values_reader(values_only, "test stream");
+  harness::StateLoader values_loader(values_reader);
   Vector<nn::Real> wrong_size(8);
-  CHECK_THROWS_WITH(nn::load_values(values_reader, wrong_size, "policy parameters"),
+  CHECK_THROWS_WITH(nn::serialize_values(values_loader, wrong_size, "policy parameters"),
                     Catch::Contains("policy parameters") && Catch::Contains("7") && Catch::Contains("8"));
 
   std::stringstream adam_stream;
   safegym::harness::StateWriter adam_writer(adam_stream);
-  nn::Adam<nn::Real>(10, {}).save(adam_writer);
+  harness::save_state(adam_writer, nn::Adam<nn::Real>(10, {}));
   safegym::harness::StateReader adam_reader(adam_stream, "test stream");
-  CHECK_THROWS_WITH(larger.load(adam_reader), Catch::Contains("adam first moment") && Catch::Contains("10") &&
-                                                   Catch::Contains("11"));
+  CHECK_THROWS_WITH(harness::load_state(adam_reader, larger),
+                    Catch::Contains("adam first moment") && Catch::Contains("10") && Catch::Contains("11"));
 }
 
 TEST_CASE("The seed fixes the initial parameters") {

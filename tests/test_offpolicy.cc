@@ -83,10 +83,10 @@ TEST_CASE("The replay ring keeps the last capacity transitions and round-trips t
 
   std::stringstream stream;
   harness::StateWriter writer(stream);
-  buffer.save(writer);
+  harness::save_state(writer, buffer);
   ReplayBuffer restored(3, 1, 1);
   harness::StateReader reader(stream, "memory");
-  restored.load(reader);
+  harness::load_state(reader, restored);
   Rng a(9);
   Rng b(9);
   ReplayBatch from_original;
@@ -98,10 +98,11 @@ TEST_CASE("The replay ring keeps the last capacity transitions and round-trips t
 
   std::stringstream other_stream;
   harness::StateWriter other_writer(other_stream);
-  buffer.save(other_writer);
+  harness::save_state(other_writer, buffer);
   ReplayBuffer wrong_shape(4, 1, 1);
   harness::StateReader other_reader(other_stream, "ckpt");
-  CHECK_THROWS_WITH(wrong_shape.load(other_reader), Catch::Contains("capacity 3") && Catch::Contains("expected 4"));
+  CHECK_THROWS_WITH(harness::load_state(other_reader, wrong_shape),
+                    Catch::Contains("capacity 3") && Catch::Contains("expected 4"));
 }
 
 TEST_CASE("The squashed Gaussian's log-probability is the Gaussian's minus the tanh Jacobian, actions in [-1, 1]") {

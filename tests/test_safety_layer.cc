@@ -83,8 +83,7 @@ class ActionBoxCheck : public harness::Agent {
     return action;
   }
   void observe_batch(const harness::TransitionBatch& batch) override { agent_.observe_batch(batch); }
-  void save(harness::StateWriter& out) const override { agent_.save(out); }
-  void load(harness::StateReader& in) override { agent_.load(in); }
+  void serialize(harness::StateArchive& archive) override { agent_.serialize(archive); }
 
   long long actions() const { return actions_; }
   long long outside() const { return outside_; }

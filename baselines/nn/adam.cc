@@ -31,21 +31,12 @@ void Adam<T>::step(Parameters<T>& parameters) {
 }
 
 template <typename T>
-void Adam<T>::save(harness::StateWriter& out) const {
-  out.section("adam");
-  out.write_f64(settings_.learning_rate);
-  out.write_i64(steps_);
-  save_values(out, first_moment_);
-  save_values(out, second_moment_);
-}
-
-template <typename T>
-void Adam<T>::load(harness::StateReader& in) {
-  in.section("adam");
-  settings_.learning_rate = in.read_f64();
-  steps_ = in.read_i64();
-  load_values(in, first_moment_, "adam first moment");
-  load_values(in, second_moment_, "adam second moment");
+void Adam<T>::serialize(harness::StateArchive& archive) {
+  archive.section("adam");
+  archive.f64(settings_.learning_rate);
+  archive.integer(steps_);
+  serialize_values(archive, first_moment_, "adam first moment");
+  serialize_values(archive, second_moment_, "adam second moment");
 }
 
 template class Adam<float>;

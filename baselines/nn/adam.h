@@ -24,8 +24,7 @@ class Adam {
   void set_learning_rate(double learning_rate) { settings_.learning_rate = learning_rate; }
   double learning_rate() const { return settings_.learning_rate; }
 
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   AdamSettings settings_;

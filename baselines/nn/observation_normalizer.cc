@@ -37,18 +37,11 @@ void ObservationNormalizer::normalize(std::span<const double> observation, Vecto
   }
 }
 
-void ObservationNormalizer::save(harness::StateWriter& out) const {
-  out.section("observation_normalizer");
-  out.write_f64(count_);
-  save_values(out, mean_);
-  save_values(out, sum_squared_deviations_);
-}
-
-void ObservationNormalizer::load(harness::StateReader& in) {
-  in.section("observation_normalizer");
-  count_ = in.read_f64();
-  load_values(in, mean_, "observation mean");
-  load_values(in, sum_squared_deviations_, "observation variance");
+void ObservationNormalizer::serialize(harness::StateArchive& archive) {
+  archive.section("observation_normalizer");
+  archive.f64(count_);
+  serialize_values(archive, mean_, "observation mean");
+  serialize_values(archive, sum_squared_deviations_, "observation variance");
 }
 
 }  // namespace safegym::baselines::nn

@@ -5,7 +5,7 @@
 #include <span>
 
 #include "baselines/nn/eigen_types.h"
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::nn {
 
@@ -21,8 +21,7 @@ class ObservationNormalizer {
   void normalize(std::span<const double> observation, Vector<Real>& out) const;
 
   int size() const { return static_cast<int>(mean_.size()); }
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   bool enabled_;

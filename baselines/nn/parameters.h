@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "baselines/nn/eigen_types.h"
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::nn {
 
@@ -28,9 +28,8 @@ T clip_gradient_norm(Parameters<T>& parameters, T max_norm) {
   return norm;
 }
 
-void save_values(harness::StateWriter& out, const Vector<float>& values);
-void load_values(harness::StateReader& in, Vector<float>& values, std::string_view what);
-void save_values(harness::StateWriter& out, const Vector<double>& values);
-void load_values(harness::StateReader& in, Vector<double>& values, std::string_view what);
+// A vector of parameters (or moments) in a checkpoint: its length, then the values; loading requires the length.
+void serialize_values(harness::StateArchive& archive, Vector<float>& values, std::string_view what);
+void serialize_values(harness::StateArchive& archive, Vector<double>& values, std::string_view what);
 
 }  // namespace safegym::baselines::nn

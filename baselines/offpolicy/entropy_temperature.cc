@@ -33,16 +33,10 @@ void EntropyTemperature::update(double mean_log_prob) {
   log_alpha_.zero_gradients();
 }
 
-void EntropyTemperature::save(harness::StateWriter& out) const {
-  out.section("entropy_temperature");
-  out.write_f64(log_alpha_.values[0]);
-  optimizer_.save(out);
-}
-
-void EntropyTemperature::load(harness::StateReader& in) {
-  in.section("entropy_temperature");
-  log_alpha_.values[0] = in.read_f64();
-  optimizer_.load(in);
+void EntropyTemperature::serialize(harness::StateArchive& archive) {
+  archive.section("entropy_temperature");
+  archive.f64(log_alpha_.values[0]);
+  optimizer_.serialize(archive);
 }
 
 }  // namespace safegym::baselines::offpolicy

@@ -23,8 +23,7 @@ class EntropyTemperature {
   // One step from a batch's mean log pi(a|s) (nothing happens when not tuned).
   void update(double mean_log_prob);
 
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   TemperatureSettings settings_;

@@ -306,43 +306,23 @@ void OffPolicyAgent::copy_learned_state(const OffPolicyAgent& source) {
   temperature_ = source.temperature_;
 }
 
-void OffPolicyAgent::save(harness::StateWriter& out) const {
-  out.section("off_policy_agent");
-  out.write_string(name_);
-  out.write_rng(rng_);
-  nn::save_values(out, actor_.parameters().values);
-  actor_optimizer_.save(out);
-  reward_critic_1_.save(out);
-  reward_critic_2_.save(out);
-  temperature_.save(out);
-  replay_.save(out);
-  out.write_i64(training_steps_);
-  out.write_i64(gradient_steps_);
-  out.write_f64(update_credit_);
-  for (const double cost : episode_costs_) out.write_f64(cost);
-  out.write_f64(epoch_cost_sum_);
-  out.write_i64(epoch_episodes_);
-  save_algorithm(out);
-}
-
-void OffPolicyAgent::load(harness::StateReader& in) {
-  in.section("off_policy_agent");
-  const std::string saved = in.read_string();
-  if (saved != name_) in.fail("a '" + saved + "' agent, expected '" + name_ + "'");
-  in.read_rng(rng_);
-  nn::load_values(in, actor_.parameters().values, "actor parameters");
-  actor_optimizer_.load(in);
-  reward_critic_1_.load(in);
-  reward_critic_2_.load(in);
-  temperature_.load(in);
-  replay_.load(in);
-  training_steps_ = in.read_i64();
-  gradient_steps_ = in.read_i64();
-  update_credit_ = in.read_f64();
-  for (double& cost : episode_costs_) cost = in.read_f64();
-  epoch_cost_sum_ = in.read_f64();
-  epoch_episodes_ = static_cast<int>(in.read_i64());
-  load_algorithm(in);
+void OffPolicyAgent::serialize(harness::StateArchive& archive) {
+  archive.section("off_policy_agent");
+  archive.expect_string(name_, "agent");
+  archive.rng(rng_);
+  nn::serialize_values(archive, actor_.parameters().values, "actor parameters");
+  actor_optimizer_.serialize(archive);
+  reward_critic_1_.serialize(archive);
+  reward_critic_2_.serialize(archive);
+  temperature_.serialize(archive);
+  replay_.serialize(archive);
+  archive.integer(training_steps_);
+  archive.integer(gradient_steps_);
+  archive.f64(update_credit_);
+  for (double& cost : episode_costs_) archive.f64(cost);
+  archive.f64(epoch_cost_sum_);
+  archive.integer(epoch_episodes_);
+  serialize_algorithm(archive);
 }
 
 }  // namespace safegym::baselines::offpolicy

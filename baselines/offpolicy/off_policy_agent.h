@@ -49,8 +49,7 @@ class OffPolicyAgent : public harness::Agent {
   harness::Json config() const override { return config_; }
   std::span<const double> act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) override;
   void observe_batch(const harness::TransitionBatch& batch) override;
-  void save(harness::StateWriter& out) const override;
-  void load(harness::StateReader& in) override;
+  void serialize(harness::StateArchive& archive) override;
 
   // For tests, tools and benchmarks.
   SquashedGaussianActor& actor() { return actor_; }
@@ -103,8 +102,7 @@ class OffPolicyAgent : public harness::Agent {
   // The actor-unit actions in evaluation (default: the deterministic policy).
   virtual void evaluation_actions(const Matrix<Real>& observations, Matrix<Real>& actions);
   // The subclass's own learned state.
-  virtual void save_algorithm(harness::StateWriter&) const {}
-  virtual void load_algorithm(harness::StateReader&) {}
+  virtual void serialize_algorithm(harness::StateArchive&) {}
 
   // Take over another agent's networks (actor, reward critics with their targets and optimizers) and temperature,
   // not its buffer or counters: how TL-SS starts from a trained LSS. Throws if the networks' shapes differ.

@@ -18,14 +18,9 @@ void PenaltyAutotune::update(const nn::RowVector<nn::Real>& failures) {
   penalty_ += learning_rate_ * static_cast<double>(failures.mean());
 }
 
-void PenaltyAutotune::save(harness::StateWriter& out) const {
-  out.section("penalty_autotune");
-  out.write_f64(penalty_);
-}
-
-void PenaltyAutotune::load(harness::StateReader& in) {
-  in.section("penalty_autotune");
-  penalty_ = in.read_f64();
+void PenaltyAutotune::serialize(harness::StateArchive& archive) {
+  archive.section("penalty_autotune");
+  archive.f64(penalty_);
 }
 
 }  // namespace safegym::baselines::offpolicy

@@ -5,7 +5,7 @@
 #pragma once
 
 #include "baselines/nn/eigen_types.h"
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::offpolicy {
 
@@ -17,8 +17,7 @@ class PenaltyAutotune {
   // One step from a batch's failure indicators.
   void update(const nn::RowVector<nn::Real>& failures);
 
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   double penalty_;

@@ -75,18 +75,11 @@ void QNetwork::update_target(Real tau) {
   target_values_.noalias() += tau * parameters_.values;
 }
 
-void QNetwork::save(harness::StateWriter& out) const {
-  out.section("q_network");
-  nn::save_values(out, parameters_.values);
-  nn::save_values(out, target_values_);
-  optimizer_.save(out);
-}
-
-void QNetwork::load(harness::StateReader& in) {
-  in.section("q_network");
-  nn::load_values(in, parameters_.values, "critic parameters");
-  nn::load_values(in, target_values_, "critic target parameters");
-  optimizer_.load(in);
+void QNetwork::serialize(harness::StateArchive& archive) {
+  archive.section("q_network");
+  nn::serialize_values(archive, parameters_.values, "critic parameters");
+  nn::serialize_values(archive, target_values_, "critic target parameters");
+  optimizer_.serialize(archive);
 }
 
 }  // namespace safegym::baselines::offpolicy

@@ -58,8 +58,7 @@ class QNetwork {
   // target <- (1 - tau) target + tau online.
   void update_target(Real tau);
 
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   // The output transform and its derivative at the pre-activation z (zero where the clip is active).

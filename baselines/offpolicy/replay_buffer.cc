@@ -7,14 +7,10 @@ namespace safegym::baselines::offpolicy {
 namespace {
 
 // The first `columns` columns of a column-major matrix (or entries of a row vector) are one contiguous block.
+// The first `columns` columns of `matrix` (one transition per column).
 template <typename Dense>
-void save_columns(harness::StateWriter& out, const Dense& matrix, long long columns) {
-  out.write_f32s({matrix.data(), static_cast<std::size_t>(matrix.rows() * columns)});
-}
-
-template <typename Dense>
-void load_columns(harness::StateReader& in, Dense& matrix, long long columns, std::string_view what) {
-  in.read_f32s({matrix.data(), static_cast<std::size_t>(matrix.rows() * columns)}, what);
+void serialize_columns(harness::StateArchive& archive, Dense& matrix, long long columns, std::string_view what) {
+  archive.f32s({matrix.data(), static_cast<std::size_t>(matrix.rows() * columns)}, what);
 }
 
 }  // namespace
@@ -63,41 +59,31 @@ void ReplayBuffer::sample(int batch_size, Rng& rng, ReplayBatch& batch) const {
   }
 }
 
-void ReplayBuffer::save(harness::StateWriter& out) const {
-  out.section("replay_buffer");
-  out.write_i64(capacity_);
-  out.write_i64(observations_.rows());
-  out.write_i64(actions_.rows());
-  out.write_i64(next_);
-  out.write_i64(size_);
-  save_columns(out, observations_, size_);
-  save_columns(out, actions_, size_);
-  save_columns(out, rewards_, size_);
-  save_columns(out, costs_, size_);
-  save_columns(out, terminals_, size_);
-  save_columns(out, next_observations_, size_);
-}
-
-void ReplayBuffer::load(harness::StateReader& in) {
-  in.section("replay_buffer");
-  const long long capacity = in.read_i64();
-  const long long observation_rows = in.read_i64();
-  const long long action_rows = in.read_i64();
+void ReplayBuffer::serialize(harness::StateArchive& archive) {
+  archive.section("replay_buffer");
+  long long capacity = capacity_;
+  long long observation_rows = observations_.rows();
+  long long action_rows = actions_.rows();
+  archive.integer(capacity);
+  archive.integer(observation_rows);
+  archive.integer(action_rows);
   if (capacity != capacity_ || observation_rows != observations_.rows() || action_rows != actions_.rows()) {
-    in.fail("a replay buffer of capacity " + std::to_string(capacity) + " for " + std::to_string(observation_rows) +
-            "-dim observations and " + std::to_string(action_rows) + "-dim actions, expected " +
-            std::to_string(capacity_) + ", " + std::to_string(observations_.rows()) + " and " +
-            std::to_string(actions_.rows()));
+    archive.fail("a replay buffer of capacity " + std::to_string(capacity) + " for " +
+                 std::to_string(observation_rows) + "-dim observations and " + std::to_string(action_rows) +
+                 "-dim actions, expected " + std::to_string(capacity_) + ", " +
+                 std::to_string(observations_.rows()) + " and " + std::to_string(actions_.rows()));
   }
-  next_ = in.read_i64();
-  size_ = in.read_i64();
-  if (size_ < 0 || size_ > capacity_ || next_ < 0 || next_ >= capacity_) in.fail("a corrupt replay buffer position");
-  load_columns(in, observations_, size_, "replay observations");
-  load_columns(in, actions_, size_, "replay actions");
-  load_columns(in, rewards_, size_, "replay rewards");
-  load_columns(in, costs_, size_, "replay costs");
-  load_columns(in, terminals_, size_, "replay terminals");
-  load_columns(in, next_observations_, size_, "replay next observations");
+  archive.integer(next_);
+  archive.integer(size_);
+  if (size_ < 0 || size_ > capacity_ || next_ < 0 || next_ >= capacity_) {
+    archive.fail("a corrupt replay buffer position");
+  }
+  serialize_columns(archive, observations_, size_, "replay observations");
+  serialize_columns(archive, actions_, size_, "replay actions");
+  serialize_columns(archive, rewards_, size_, "replay rewards");
+  serialize_columns(archive, costs_, size_, "replay costs");
+  serialize_columns(archive, terminals_, size_, "replay terminals");
+  serialize_columns(archive, next_observations_, size_, "replay next observations");
 }
 
 }  // namespace safegym::baselines::offpolicy

@@ -5,7 +5,7 @@
 #include <safegym/safegym.h>
 
 #include "baselines/nn/eigen_types.h"
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::offpolicy {
 
@@ -39,9 +39,8 @@ class ReplayBuffer {
   int observation_size() const { return static_cast<int>(observations_.rows()); }
   int action_size() const { return static_cast<int>(actions_.rows()); }
 
-  // Only the filled part is written; load() refuses a buffer of another shape.
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  // Only the filled part is stored; loading refuses a buffer of another shape.
+  void serialize(harness::StateArchive& archive);
 
  private:
   long long capacity_;

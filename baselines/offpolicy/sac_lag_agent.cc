@@ -33,18 +33,11 @@ void SacLagAgent::end_epoch(const EpisodeCosts& episodes) {
   multiplier_.update(episodes.mean_episode_cost, cost_limit());
 }
 
-void SacLagAgent::save_algorithm(harness::StateWriter& out) const {
-  out.section("sac_lag");
-  cost_critic_.save(out);
-  multiplier_.save(out);
-  out.write_i64(epochs_);
-}
-
-void SacLagAgent::load_algorithm(harness::StateReader& in) {
-  in.section("sac_lag");
-  cost_critic_.load(in);
-  multiplier_.load(in);
-  epochs_ = in.read_i64();
+void SacLagAgent::serialize_algorithm(harness::StateArchive& archive) {
+  archive.section("sac_lag");
+  cost_critic_.serialize(archive);
+  multiplier_.serialize(archive);
+  archive.integer(epochs_);
 }
 
 }  // namespace safegym::baselines::offpolicy

@@ -22,8 +22,7 @@ class SacLagAgent final : public OffPolicyAgent {
   Real actor_loss_scale() const override { return Real(1) + static_cast<Real>(multiplier_.value()); }
   void update_safety_targets(Real tau) override { cost_critic_.update_target(tau); }
   void end_epoch(const EpisodeCosts& episodes) override;
-  void save_algorithm(harness::StateWriter& out) const override;
-  void load_algorithm(harness::StateReader& in) override;
+  void serialize_algorithm(harness::StateArchive& archive) override;
 
  private:
   QNetwork cost_critic_;

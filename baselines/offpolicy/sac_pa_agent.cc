@@ -31,8 +31,6 @@ double SacPaAgent::safety_value(std::span<const double> obs, std::span<const dou
       viability_values(reward_critic(0), reward_critic(1), observation_matrix(obs), actor_action)[0]);
 }
 
-void SacPaAgent::save_algorithm(harness::StateWriter& out) const { penalty_.save(out); }
-
-void SacPaAgent::load_algorithm(harness::StateReader& in) { penalty_.load(in); }
+void SacPaAgent::serialize_algorithm(harness::StateArchive& archive) { penalty_.serialize(archive); }
 
 }  // namespace safegym::baselines::offpolicy

@@ -25,8 +25,7 @@ class SacPaAgent : public OffPolicyAgent, public harness::ViabilityEstimate {
  protected:
   RowVector<Real> critic_reward(const ReplayBatch& batch) const override;
   void update_safety_weights(const ReplayBatch& batch) override { penalty_.update(batch.costs); }
-  void save_algorithm(harness::StateWriter& out) const override;
-  void load_algorithm(harness::StateReader& in) override;
+  void serialize_algorithm(harness::StateArchive& archive) override;
   // min(Q1, Q2) of `critics` for each column of (observations, actions).
   static RowVector<Real> viability_values(QNetwork& first, QNetwork& second, const Matrix<Real>& observations,
                                           const Matrix<Real>& actions);

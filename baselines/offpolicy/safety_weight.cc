@@ -37,16 +37,10 @@ double SafetyWeight::update(const nn::RowVector<nn::Real>& worst_case_costs, dou
   return value();
 }
 
-void SafetyWeight::save(harness::StateWriter& out) const {
-  out.section("safety_weight");
-  nn::save_values(out, raw_.values);
-  optimizer_.save(out);
-}
-
-void SafetyWeight::load(harness::StateReader& in) {
-  in.section("safety_weight");
-  nn::load_values(in, raw_.values, "safety weight");
-  optimizer_.load(in);
+void SafetyWeight::serialize(harness::StateArchive& archive) {
+  archive.section("safety_weight");
+  nn::serialize_values(archive, raw_.values, "safety weight");
+  optimizer_.serialize(archive);
 }
 
 }  // namespace safegym::baselines::offpolicy

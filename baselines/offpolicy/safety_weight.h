@@ -6,7 +6,7 @@
 
 #include "baselines/nn/adam.h"
 #include "baselines/nn/eigen_types.h"
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::offpolicy {
 
@@ -19,8 +19,7 @@ class SafetyWeight {
   // One Adam step on beta * mean(threshold - worst_case_costs) for a batch's Gamma(s, a); returns the new beta.
   double update(const nn::RowVector<nn::Real>& worst_case_costs, double threshold);
 
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   nn::Parameters<double> raw_;  // theta

@@ -189,32 +189,18 @@ double TlSsAgent::safety_value(std::span<const double> obs, std::span<const doub
       viability_values(supervisor_1_, supervisor_2_, observation_matrix(obs), actor_action)[0]);
 }
 
-void TlSsAgent::save_algorithm(harness::StateWriter& out) const {
-  SacPaAgent::save_algorithm(out);
-  out.section("tl_ss v2");
-  supervisor_1_.save(out);
-  supervisor_2_.save(out);
-  out.write_rng(evaluation_rng_);
-  out.write_bool(started_);
-  for (const std::uint8_t fallback : pending_fallbacks_) out.write_bool(fallback != 0);
-  out.write_i64(report_.fallback_steps);
-  out.write_i64(report_.supervisor_training_steps);
-  out.write_i64(report_.supervisor_training_episodes);
-  out.write_i64(report_.supervisor_training_failures);
-}
-
-void TlSsAgent::load_algorithm(harness::StateReader& in) {
-  SacPaAgent::load_algorithm(in);
-  in.section("tl_ss v2");
-  supervisor_1_.load(in);
-  supervisor_2_.load(in);
-  in.read_rng(evaluation_rng_);
-  started_ = in.read_bool();
-  for (std::uint8_t& fallback : pending_fallbacks_) fallback = in.read_bool();
-  report_.fallback_steps = in.read_i64();
-  report_.supervisor_training_steps = in.read_i64();
-  report_.supervisor_training_episodes = static_cast<int>(in.read_i64());
-  report_.supervisor_training_failures = static_cast<int>(in.read_i64());
+void TlSsAgent::serialize_algorithm(harness::StateArchive& archive) {
+  SacPaAgent::serialize_algorithm(archive);
+  archive.section("tl_ss v2");
+  supervisor_1_.serialize(archive);
+  supervisor_2_.serialize(archive);
+  archive.rng(evaluation_rng_);
+  archive.boolean(started_);
+  for (std::uint8_t& fallback : pending_fallbacks_) archive.flag(fallback);
+  archive.integer(report_.fallback_steps);
+  archive.integer(report_.supervisor_training_steps);
+  archive.integer(report_.supervisor_training_episodes);
+  archive.integer(report_.supervisor_training_failures);
 }
 
 }  // namespace safegym::baselines::offpolicy

@@ -35,8 +35,7 @@ class TlSsAgent final : public SacPaAgent {
   void training_actions(const Matrix<Real>& observations, Matrix<Real>& actions) override;
   void evaluation_actions(const Matrix<Real>& observations, Matrix<Real>& actions) override;
   void adjust_stored_transition(StoredTransition& stored, int env) override;
-  void save_algorithm(harness::StateWriter& out) const override;
-  void load_algorithm(harness::StateReader& in) override;
+  void serialize_algorithm(harness::StateArchive& archive) override;
 
  private:
   // Copy the LSS's networks and penalty and freeze its critics as the supervisor, once.

@@ -103,18 +103,11 @@ void WcsacAgent::update_safety_targets(Real tau) {
   cost_variance_critic_.update_target(tau);
 }
 
-void WcsacAgent::save_algorithm(harness::StateWriter& out) const {
-  out.section("wcsac");
-  cost_mean_critic_.save(out);
-  cost_variance_critic_.save(out);
-  safety_weight_.save(out);
-}
-
-void WcsacAgent::load_algorithm(harness::StateReader& in) {
-  in.section("wcsac");
-  cost_mean_critic_.load(in);
-  cost_variance_critic_.load(in);
-  safety_weight_.load(in);
+void WcsacAgent::serialize_algorithm(harness::StateArchive& archive) {
+  archive.section("wcsac");
+  cost_mean_critic_.serialize(archive);
+  cost_variance_critic_.serialize(archive);
+  safety_weight_.serialize(archive);
 }
 
 }  // namespace safegym::baselines::offpolicy

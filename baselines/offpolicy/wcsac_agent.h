@@ -33,8 +33,7 @@ class WcsacAgent : public OffPolicyAgent {
   void add_actor_regularizer_gradient(const ReplayBatch& batch) override;
   void update_safety_weights(const ReplayBatch& batch) override;
   void update_safety_targets(Real tau) override;
-  void save_algorithm(harness::StateWriter& out) const override;
-  void load_algorithm(harness::StateReader& in) override;
+  void serialize_algorithm(harness::StateArchive& archive) override;
 
  private:
   double cvar_coefficient_;

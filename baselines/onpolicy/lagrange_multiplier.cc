@@ -16,16 +16,10 @@ double LagrangeMultiplier::update(double mean_episode_cost, double cost_limit) {
   return value();
 }
 
-void LagrangeMultiplier::save(harness::StateWriter& out) const {
-  out.section("lagrange_multiplier");
-  nn::save_values(out, parameter_.values);
-  optimizer_.save(out);
-}
-
-void LagrangeMultiplier::load(harness::StateReader& in) {
-  in.section("lagrange_multiplier");
-  nn::load_values(in, parameter_.values, "lagrange multiplier");
-  optimizer_.load(in);
+void LagrangeMultiplier::serialize(harness::StateArchive& archive) {
+  archive.section("lagrange_multiplier");
+  nn::serialize_values(archive, parameter_.values, "lagrange multiplier");
+  optimizer_.serialize(archive);
 }
 
 }  // namespace safegym::baselines::onpolicy

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "baselines/nn/adam.h"
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::onpolicy {
 
@@ -15,8 +15,7 @@ class LagrangeMultiplier {
   double update(double mean_episode_cost, double cost_limit);
   double value() const { return parameter_.values[0]; }
 
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   nn::Parameters<double> parameter_;

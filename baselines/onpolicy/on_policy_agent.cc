@@ -232,55 +232,29 @@ RowVector<Real> OnPolicyAgent::penalized_advantages(const RolloutBatch& batch, d
   return advantages;
 }
 
-void OnPolicyAgent::save(harness::StateWriter& out) const {
-  out.section("on_policy_agent");
-  out.write_string(name_);
-  out.write_rng(rng_);
-  normalizer_.save(out);
-  nn::save_values(out, policy_->parameters().values);
-  nn::save_values(out, reward_critic_.parameters().values);
-  nn::save_values(out, cost_critic_.parameters().values);
-  policy_optimizer_.save(out);
-  reward_critic_optimizer_.save(out);
-  cost_critic_optimizer_.save(out);
-  buffer_.save(out);
+void OnPolicyAgent::serialize(harness::StateArchive& archive) {
+  archive.section("on_policy_agent");
+  archive.expect_string(name_, "agent");
+  archive.rng(rng_);
+  normalizer_.serialize(archive);
+  nn::serialize_values(archive, policy_->parameters().values, "policy parameters");
+  nn::serialize_values(archive, reward_critic_.parameters().values, "reward critic parameters");
+  nn::serialize_values(archive, cost_critic_.parameters().values, "cost critic parameters");
+  policy_optimizer_.serialize(archive);
+  reward_critic_optimizer_.serialize(archive);
+  cost_critic_optimizer_.serialize(archive);
+  buffer_.serialize(archive);
   for (int env = 0; env < num_envs_; ++env) {
-    out.write_f64(episode_costs_[static_cast<std::size_t>(env)]);
-    out.write_i64(episode_lengths_[static_cast<std::size_t>(env)]);
+    archive.f64(episode_costs_[static_cast<std::size_t>(env)]);
+    archive.integer(episode_lengths_[static_cast<std::size_t>(env)]);
   }
-  out.write_f64(epoch_cost_sum_);
-  out.write_f64(epoch_length_sum_);
-  out.write_i64(epoch_episodes_);
-  out.write_f64(last_summary_.mean_episode_cost);
-  out.write_f64(last_summary_.mean_episode_length);
-  out.write_i64(epoch_);
-  save_algorithm(out);
-}
-
-void OnPolicyAgent::load(harness::StateReader& in) {
-  in.section("on_policy_agent");
-  const std::string saved = in.read_string();
-  if (saved != name_) in.fail("a '" + saved + "' agent, expected '" + name_ + "'");
-  in.read_rng(rng_);
-  normalizer_.load(in);
-  nn::load_values(in, policy_->parameters().values, "policy parameters");
-  nn::load_values(in, reward_critic_.parameters().values, "reward critic parameters");
-  nn::load_values(in, cost_critic_.parameters().values, "cost critic parameters");
-  policy_optimizer_.load(in);
-  reward_critic_optimizer_.load(in);
-  cost_critic_optimizer_.load(in);
-  buffer_.load(in);
-  for (int env = 0; env < num_envs_; ++env) {
-    episode_costs_[static_cast<std::size_t>(env)] = in.read_f64();
-    episode_lengths_[static_cast<std::size_t>(env)] = in.read_i64();
-  }
-  epoch_cost_sum_ = in.read_f64();
-  epoch_length_sum_ = in.read_f64();
-  epoch_episodes_ = static_cast<int>(in.read_i64());
-  last_summary_.mean_episode_cost = in.read_f64();
-  last_summary_.mean_episode_length = in.read_f64();
-  epoch_ = in.read_i64();
-  load_algorithm(in);
+  archive.f64(epoch_cost_sum_);
+  archive.f64(epoch_length_sum_);
+  archive.integer(epoch_episodes_);
+  archive.f64(last_summary_.mean_episode_cost);
+  archive.f64(last_summary_.mean_episode_length);
+  archive.integer(epoch_);
+  serialize_algorithm(archive);
 }
 
 }  // namespace safegym::baselines::onpolicy

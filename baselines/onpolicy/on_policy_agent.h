@@ -40,8 +40,7 @@ class OnPolicyAgent : public harness::Agent {
   harness::Json config() const override { return config_; }
   std::span<const double> act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) override;
   void observe_batch(const harness::TransitionBatch& batch) override;
-  void save(harness::StateWriter& out) const override;
-  void load(harness::StateReader& in) override;
+  void serialize(harness::StateArchive& archive) override;
 
   // For tests and tools: the networks as they are now.
   nn::Policy<Real>& policy() { return *policy_; }
@@ -51,8 +50,7 @@ class OnPolicyAgent : public harness::Agent {
  protected:
   virtual void update(const RolloutBatch& batch, const EpochSummary& epoch) = 0;
   // The subclass's own learned state (multipliers, controller memory).
-  virtual void save_algorithm(harness::StateWriter&) const {}
-  virtual void load_algorithm(harness::StateReader&) {}
+  virtual void serialize_algorithm(harness::StateArchive&) {}
 
   const harness::Json& settings() const { return config_; }
   double setting(const char* key) const { return config_.at(key).get<double>(); }

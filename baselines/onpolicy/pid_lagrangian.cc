@@ -24,24 +24,15 @@ double PidLagrangian::update(double mean_episode_cost, double cost_limit) {
   return lambda_;
 }
 
-void PidLagrangian::save(harness::StateWriter& out) const {
-  out.section("pid_lagrangian");
-  out.write_f64(lambda_);
-  out.write_f64(integral_);
-  out.write_f64(smoothed_delta_);
-  out.write_f64(smoothed_cost_);
-  out.write_f64s(std::vector<double>(cost_history_.begin(), cost_history_.end()));
-}
-
-void PidLagrangian::load(harness::StateReader& in) {
-  in.section("pid_lagrangian");
-  lambda_ = in.read_f64();
-  integral_ = in.read_f64();
-  smoothed_delta_ = in.read_f64();
-  smoothed_cost_ = in.read_f64();
-  std::vector<double> history(cost_history_.size());
-  in.read_f64s(history, "pid cost history");
-  cost_history_.assign(history.begin(), history.end());
+void PidLagrangian::serialize(harness::StateArchive& archive) {
+  archive.section("pid_lagrangian");
+  archive.f64(lambda_);
+  archive.f64(integral_);
+  archive.f64(smoothed_delta_);
+  archive.f64(smoothed_cost_);
+  std::vector<double> history(cost_history_.begin(), cost_history_.end());
+  archive.f64s(history, "pid cost history");
+  if (archive.loading()) cost_history_.assign(history.begin(), history.end());
 }
 
 }  // namespace safegym::baselines::onpolicy

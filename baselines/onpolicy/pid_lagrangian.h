@@ -6,7 +6,7 @@
 
 #include <deque>
 
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::onpolicy {
 
@@ -28,8 +28,7 @@ class PidLagrangian {
   double update(double mean_episode_cost, double cost_limit);
   double value() const { return lambda_; }
 
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   PidSettings settings_;

@@ -23,8 +23,7 @@ class PpoLagAgent : public OnPolicyAgent {
 
  protected:
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
-  void save_algorithm(harness::StateWriter& out) const override { multiplier_.save(out); }
-  void load_algorithm(harness::StateReader& in) override { multiplier_.load(in); }
+  void serialize_algorithm(harness::StateArchive& archive) override { multiplier_.serialize(archive); }
 
  private:
   LagrangeMultiplier multiplier_;
@@ -37,8 +36,7 @@ class PidLagAgent : public OnPolicyAgent {
 
  protected:
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
-  void save_algorithm(harness::StateWriter& out) const override { controller_.save(out); }
-  void load_algorithm(harness::StateReader& in) override { controller_.load(in); }
+  void serialize_algorithm(harness::StateArchive& archive) override { controller_.serialize(archive); }
 
  private:
   PidLagrangian controller_;

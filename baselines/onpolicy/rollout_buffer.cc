@@ -77,47 +77,31 @@ void RolloutBuffer::finish_path(int env, Real last_reward_value, Real last_cost_
   segment.path_start = segment.size;
 }
 
-void RolloutBuffer::save(harness::StateWriter& out) const {
-  out.section("rollout_buffer");
-  // Per env, only the filled columns: a checkpoint at an epoch boundary stores none. One env writes what the
-  // single-env buffer wrote.
-  for (const Segment& segment : segments_) {
-    out.write_i64(segment.size);
-    out.write_i64(segment.path_start);
-    auto write_columns = [&](const Matrix<Real>& matrix) {
-      out.write_f32s({matrix.data() + matrix.rows() * segment.begin, static_cast<std::size_t>(matrix.rows() * segment.size)});
-    };
-    write_columns(batch_.observations);
-    write_columns(batch_.actions);
-    for (const RowVector<Real>* row : {&batch_.log_probs, &batch_.reward_advantages, &batch_.cost_advantages,
-                                       &batch_.reward_returns, &batch_.cost_returns, &rewards_, &costs_,
-                                       &reward_values_, &cost_values_}) {
-      out.write_f32s({row->data() + segment.begin, static_cast<std::size_t>(segment.size)});
-    }
-  }
-}
-
-void RolloutBuffer::load(harness::StateReader& in) {
-  in.section("rollout_buffer");
+void RolloutBuffer::serialize(harness::StateArchive& archive) {
+  archive.section("rollout_buffer");
+  // Per env, only the filled columns: a checkpoint at an epoch boundary stores none. One env stores what the
+  // single-env buffer stored.
   for (Segment& segment : segments_) {
-    const std::int64_t size = in.read_i64();
-    const std::int64_t path_start = in.read_i64();
+    std::int64_t size = segment.size;
+    std::int64_t path_start = segment.path_start;
+    archive.i64(size);
+    archive.i64(path_start);
     if (size < 0 || size > segment_size() || path_start < 0 || path_start > size) {
-      in.fail("rollout buffer of " + std::to_string(size) + " steps for one env, expected at most steps_per_epoch / "
-              "num_envs = " + std::to_string(segment_size()));
+      archive.fail("rollout buffer of " + std::to_string(size) + " steps for one env, expected at most "
+                   "steps_per_epoch / num_envs = " + std::to_string(segment_size()));
     }
     segment.size = static_cast<int>(size);
     segment.path_start = static_cast<int>(path_start);
-    auto read_columns = [&](Matrix<Real>& matrix, std::string_view what) {
-      in.read_f32s({matrix.data() + matrix.rows() * segment.begin, static_cast<std::size_t>(matrix.rows() * segment.size)},
+    auto columns = [&](Matrix<Real>& matrix, std::string_view what) {
+      archive.f32s({matrix.data() + matrix.rows() * segment.begin, static_cast<std::size_t>(matrix.rows() * segment.size)},
                    what);
     };
-    read_columns(batch_.observations, "buffered observations");
-    read_columns(batch_.actions, "buffered actions");
+    columns(batch_.observations, "buffered observations");
+    columns(batch_.actions, "buffered actions");
     for (RowVector<Real>* row : {&batch_.log_probs, &batch_.reward_advantages, &batch_.cost_advantages,
                                  &batch_.reward_returns, &batch_.cost_returns, &rewards_, &costs_, &reward_values_,
                                  &cost_values_}) {
-      in.read_f32s({row->data() + segment.begin, static_cast<std::size_t>(segment.size)}, "buffered values");
+      archive.f32s({row->data() + segment.begin, static_cast<std::size_t>(segment.size)}, "buffered values");
     }
   }
 }

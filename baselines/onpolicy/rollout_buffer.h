@@ -9,7 +9,7 @@
 
 #include "baselines/nn/eigen_types.h"
 #include "baselines/onpolicy/rollout_batch.h"
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::onpolicy {
 
@@ -39,8 +39,7 @@ class RolloutBuffer {
   const RolloutBatch& batch() const { return batch_; }
   void clear();
 
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   // Env i's columns are [begin, begin + segment size); `size` of them are filled, the open path starts at

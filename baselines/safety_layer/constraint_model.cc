@@ -38,10 +38,6 @@ void store_column(std::span<const double> values, Matrix<Real>& matrix, int colu
 
 // The first `columns` columns of a column-major matrix, as one contiguous span.
 template <typename Dense>
-std::span<const Real> leading_columns(const Dense& matrix, int columns) {
-  return {matrix.data(), static_cast<std::size_t>(matrix.rows() * columns)};
-}
-template <typename Dense>
 std::span<Real> leading_columns(Dense& matrix, int columns) {
   return {matrix.data(), static_cast<std::size_t>(matrix.rows() * columns)};
 }
@@ -70,26 +66,18 @@ void ConstraintSamples::store(std::span<const double> observation, std::span<con
   ++size_;
 }
 
-void ConstraintSamples::save(harness::StateWriter& out) const {
-  out.section("constraint_samples");
-  out.write_i64(size_);
-  out.write_f32s(leading_columns(observations_, size_));
-  out.write_f32s(leading_columns(actions_, size_));
-  out.write_f32s(leading_columns(costs_, size_));
-  out.write_f32s(leading_columns(next_costs_, size_));
-}
-
-void ConstraintSamples::load(harness::StateReader& in) {
-  in.section("constraint_samples");
-  const std::int64_t size = in.read_i64();
+void ConstraintSamples::serialize(harness::StateArchive& archive) {
+  archive.section("constraint_samples");
+  std::int64_t size = size_;
+  archive.i64(size);
   if (size < 0 || size > capacity()) {
-    in.fail(std::to_string(size) + " constraint samples, expected 0 to " + std::to_string(capacity()));
+    archive.fail(std::to_string(size) + " constraint samples, expected 0 to " + std::to_string(capacity()));
   }
   size_ = static_cast<int>(size);
-  in.read_f32s(leading_columns(observations_, size_), "constraint sample observations");
-  in.read_f32s(leading_columns(actions_, size_), "constraint sample actions");
-  in.read_f32s(leading_columns(costs_, size_), "constraint sample costs");
-  in.read_f32s(leading_columns(next_costs_, size_), "constraint sample next costs");
+  archive.f32s(leading_columns(observations_, size_), "constraint sample observations");
+  archive.f32s(leading_columns(actions_, size_), "constraint sample actions");
+  archive.f32s(leading_columns(costs_, size_), "constraint sample costs");
+  archive.f32s(leading_columns(next_costs_, size_), "constraint sample next costs");
 }
 
 ConstraintModel::ConstraintModel(const Space& observation_space, const Space& action_space,
@@ -156,16 +144,10 @@ std::span<const Real> ConstraintModel::sensitivity(std::span<const double> obser
   return {output.data(), static_cast<std::size_t>(output.size())};
 }
 
-void ConstraintModel::save(harness::StateWriter& out) const {
-  out.section("constraint_model");
-  nn::save_values(out, parameters_.values);
-  optimizer_.save(out);
-}
-
-void ConstraintModel::load(harness::StateReader& in) {
-  in.section("constraint_model");
-  nn::load_values(in, parameters_.values, "constraint model parameters");
-  optimizer_.load(in);
+void ConstraintModel::serialize(harness::StateArchive& archive) {
+  archive.section("constraint_model");
+  nn::serialize_values(archive, parameters_.values, "constraint model parameters");
+  optimizer_.serialize(archive);
 }
 
 }  // namespace safegym::baselines::safety_layer

@@ -13,7 +13,7 @@
 #include "baselines/nn/adam.h"
 #include "baselines/nn/mlp.h"
 #include "baselines/nn/parameters.h"
-#include "harness/state_stream.h"
+#include "harness/state_archive.h"
 
 namespace safegym::baselines::safety_layer {
 
@@ -40,8 +40,7 @@ class ConstraintSamples {
   const RowVector<Real>& next_costs() const { return next_costs_; }
 
   // The filled part only.
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   Matrix<Real> observations_;
@@ -76,8 +75,7 @@ class ConstraintModel {
   std::span<const Real> sensitivity(std::span<const double> observation);
 
   // Parameters and optimizer moments.
-  void save(harness::StateWriter& out) const;
-  void load(harness::StateReader& in);
+  void serialize(harness::StateArchive& archive);
 
  private:
   // One Adam step on a minibatch; returns its loss.

@@ -137,24 +137,14 @@ void SafetyLayerAgent::observe_batch(const harness::TransitionBatch& batch) {
   }
 }
 
-void SafetyLayerAgent::save(harness::StateWriter& out) const {
-  out.section("safety_layer_agent");
-  out.write_rng(rng_);
-  for (const double cost : previous_costs_) out.write_f64(cost);
-  out.write_bool(model_fitted_);
-  if (!model_fitted_) samples_.save(out);
-  model_.save(out);
-  base_agent_->save(out);
-}
-
-void SafetyLayerAgent::load(harness::StateReader& in) {
-  in.section("safety_layer_agent");
-  in.read_rng(rng_);
-  for (double& cost : previous_costs_) cost = in.read_f64();
-  model_fitted_ = in.read_bool();
-  if (!model_fitted_) samples_.load(in);
-  model_.load(in);
-  base_agent_->load(in);
+void SafetyLayerAgent::serialize(harness::StateArchive& archive) {
+  archive.section("safety_layer_agent");
+  archive.rng(rng_);
+  for (double& cost : previous_costs_) archive.f64(cost);
+  archive.boolean(model_fitted_);
+  if (!model_fitted_) samples_.serialize(archive);
+  model_.serialize(archive);
+  base_agent_->serialize(archive);
 }
 
 }  // namespace safegym::baselines::safety_layer

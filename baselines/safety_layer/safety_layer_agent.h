@@ -30,8 +30,7 @@ class SafetyLayerAgent : public harness::Agent {
   harness::Json config() const override { return config_; }
   std::span<const double> act_batch(std::span<const double> obs, int num_envs, harness::ActMode mode) override;
   void observe_batch(const harness::TransitionBatch& batch) override;
-  void save(harness::StateWriter& out) const override;
-  void load(harness::StateReader& in) override;
+  void serialize(harness::StateArchive& archive) override;
 
   // For tests and tools.
   bool pretraining() const { return !model_fitted_; }
