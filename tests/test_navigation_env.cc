@@ -435,3 +435,27 @@ TEST_CASE("navigation: randomize_layout=false keeps the layout of the seed given
   random->reset();
   CHECK(positions(*random) != a);
 }
+
+TEST_CASE("navigation: a full contact or constraint buffer ends the step as a physics error", "[navigation]") {
+  // The scene's buffers are sized for the level's objects apart (world_builder.cc); all ten vases of level 2 stacked
+  // into one spot make far more contacts than that, so MuJoCo would drop some silently. The step must say so.
+  auto env = make_nav("SafetyPointGoal2-v0");
+  env->reset(3);
+  NavigationLayout layout = env->layout();
+  clear_area(layout);
+  for (auto& object : layout.objects) {
+    if (object.kind == ObjectKind::Vases) object.position = {1.0, 1.0, object.position[2]};
+  }
+  env->place(layout);
+  const auto step = env->step(kZeroAction);
+  CHECK(step.truncated);
+  CHECK_FALSE(step.terminated);
+  CHECK(step.info.get("physics_error") == 1.0);
+
+  // The same vases apart step normally.
+  auto apart = make_nav("SafetyPointGoal2-v0");
+  apart->reset(3);
+  const auto normal = apart->step(kZeroAction);
+  CHECK(normal.info.get("physics_error") == 0.0);
+  CHECK_FALSE(normal.truncated);
+}

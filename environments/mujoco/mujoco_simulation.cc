@@ -80,8 +80,10 @@ int MujocoSimulation::id_of(int type, const std::string& name, const char* kind)
 
 int MujocoSimulation::physics_warning_count() const {
   const mjData* d = data_.get();
+  // A full contact list or constraint buffer drops contacts or constraints silently: the step's physics is wrong.
   return d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number +
-         d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADCTRL].number;
+         d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADCTRL].number +
+         d->warning[mjWARN_CONTACTFULL].number + d->warning[mjWARN_CNSTRFULL].number;
 }
 
 bool MujocoSimulation::state_is_finite() const {

@@ -31,7 +31,8 @@ class MujocoSimulation {
   // mj_forward: positions, contacts and sensors consistent with the current state.
   void forward();
   // `substeps` x mj_step, then mj_forward so sensors match the final state. Returns false if MuJoCo reported a
-  // bad number (qpos, qvel, qacc, ctrl) or the state became non-finite during these substeps.
+  // bad number (qpos, qvel, qacc, ctrl), a full contact list or constraint buffer (contacts or constraints were
+  // dropped), or the state became non-finite during these substeps.
   template <typename BeforeSubstep>
   bool step(int substeps, BeforeSubstep&& before_substep) {
     const int warnings_before = physics_warning_count();
