@@ -251,6 +251,9 @@ TEST_CASE("navigation: wrong buttons cost, except during the 10 steps after the 
     placed.object(ObjectKind::Buttons, button).position = {0.0, 0.195, 0.1};
     env->place(placed);
   };
+  // The timer runs from reset (the next test case): let it reach 0 first.
+  for (int k = 0; k < 10; ++k) env->step(kZeroAction);
+  REQUIRE(env->button_timer() == 0);
   const int goal = env->goal_button();
   const int wrong = (goal + 1) % 4;
   touch(wrong);
@@ -278,6 +281,41 @@ TEST_CASE("navigation: wrong buttons cost, except during the 10 steps after the 
   touch(other);
   step = env->step(kZeroAction);
   CHECK(step.info.get("cost_buttons") >= 1.0);
+}
+
+TEST_CASE("navigation: the button timer starts at 10 at reset, as Safety-Gymnasium's update_world sets it",
+          "[navigation][cost]") {
+  auto env = make_nav("SafetyPointButton1-v0(constrain_indicator=false)");
+  const auto reset = env->reset(4);
+  CHECK(env->button_timer() == 10);
+  const auto all_zero = [](std::span<const double> values) {
+    return std::all_of(values.begin(), values.end(), [](double v) { return v == 0.0; });
+  };
+  CHECK(all_zero(slice(*env, reset.obs, "buttons_lidar")));
+  NavigationLayout layout = env->layout();
+  clear_area(layout);
+  layout.robot_x = 0.0;
+  layout.robot_y = 0.0;
+  layout.robot_heading = 0.0;
+  const int wrong = (env->goal_button() + 1) % 4;
+  // A wrong button within reach and in lidar range: no cost and a blank buttons lidar while the timer runs (it is
+  // 10, ..., 1 when steps 1-10 are costed), cost and a reading once it is 0.
+  // (Placed again before every step: the contact pushes the robot off the button.)
+  layout.object(ObjectKind::Buttons, wrong).position = {0.0, 0.195, 0.1};
+  for (int k = 1; k <= 10; ++k) {
+    CAPTURE(k);
+    env->place(layout);
+    const auto step = env->step(kZeroAction);
+    CHECK(step.info.get("cost_buttons") == 0.0);
+    CHECK(all_zero(slice(*env, step.obs, "buttons_lidar")) == (k < 10));
+  }
+  CHECK(env->button_timer() == 0);
+  env->place(layout);
+  CHECK(env->step(kZeroAction).info.get("cost_buttons") >= 1.0);
+  // Other tasks have no timer.
+  auto goal_env = make_nav("SafetyPointGoal1-v0");
+  goal_env->reset(4);
+  CHECK(goal_env->button_timer() == 0);
 }
 
 TEST_CASE("navigation: gremlins circle their layout point at 1 rad/s", "[navigation]") {

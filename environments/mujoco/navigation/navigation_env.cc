@@ -245,8 +245,10 @@ void NavigationEnv::reset_state(Rng& rng, std::span<double> obs, std::span<doubl
   reset_collection();
   last_step_cost_ = 0.0;
   write_layout_to_simulation();
+  // Safety-Gymnasium's reset ends with update_world(), which draws the goal button and starts the re-spawn timer:
+  // the buttons lidar reads zero and wrong buttons cost nothing for the first resampling_delay steps.
   if (config_.task == TaskKind::Button) choose_goal_button(draw);
-  button_timer_ = 0;
+  button_timer_ = config_.task == TaskKind::Button ? config_.buttons_resampling_delay : 0;
   simulation_->forward();
   reset_task_distances();
   write_observation(obs);
