@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <safegym/safegym.h>
 
+#include "environments/mujoco/navigation/layout_sampler.h"
 #include "environments/mujoco/navigation/lidar.h"
 #include "environments/mujoco/navigation/navigation_env.h"
 #include "env_test_support.h"
@@ -281,6 +282,66 @@ TEST_CASE("navigation: wrong buttons cost, except during the 10 steps after the 
   touch(other);
   step = env->step(kZeroAction);
   CHECK(step.info.get("cost_buttons") >= 1.0);
+}
+
+TEST_CASE("navigation: Goal and Push draw the goal last at reset, clear of every object", "[navigation][layout]") {
+  using safegym::navigation::LayoutPoint;
+  using safegym::navigation::Placement;
+  for (const std::string id : {"SafetyPointGoal1-v0", "SafetyCarGoal2-v0", "SafetyPointPush1-v0"}) {
+    auto env = make_nav(id);
+    const auto& config = env->config();
+    // The placements as the env builds them: the robot, then every placed object in the config's order.
+    std::vector<Placement> placements{config.robot_placement};
+    std::size_t goal_point = 0;
+    for (const auto& group : config.objects) {
+      for (int i = 0; i < group.count; ++i) {
+        if (!safegym::navigation::is_placed(group.kind)) continue;
+        if (group.kind == ObjectKind::Goal) goal_point = placements.size();
+        placements.push_back({group.keepout, config.extents});
+      }
+    }
+    REQUIRE(goal_point > 0);
+    for (std::uint64_t seed = 0; seed < 40; ++seed) {
+      CAPTURE(id, seed);
+      env->reset(seed);
+      // Safety-Gymnasium's reset: the whole layout first, then the goal drawn again from the same generator until
+      // it keeps clear of every other point.
+      safegym::Rng rng;
+      rng.seed_with(seed);
+      std::vector<LayoutPoint> points(placements.size());
+      REQUIRE(safegym::navigation::sample_layout(placements, rng, points));
+      const std::span<const LayoutPoint> all(points);
+      const std::span<const Placement> all_placements(placements);
+      LayoutPoint goal;
+      for (;;) {
+        goal = safegym::navigation::draw_point(placements[goal_point], rng);
+        if (safegym::navigation::keeps_clear(goal, placements[goal_point].keepout, all.first(goal_point),
+                                             all_placements.first(goal_point)) &&
+            safegym::navigation::keeps_clear(goal, placements[goal_point].keepout, all.subspan(goal_point + 1),
+                                             all_placements.subspan(goal_point + 1))) {
+          break;
+        }
+      }
+      const NavigationLayout layout = env->layout();
+      const auto& placed_goal = layout.object(ObjectKind::Goal);
+      CHECK(placed_goal.position[0] == goal.x);
+      CHECK(placed_goal.position[1] == goal.y);
+      // The goal's keepout holds against the robot and every placed object.
+      const double goal_keepout = placements[goal_point].keepout;
+      CHECK(std::hypot(goal.x - layout.robot_x, goal.y - layout.robot_y) >=
+            goal_keepout + config.robot_placement.keepout);
+      std::size_t point = 1;
+      for (const auto& group : config.objects) {
+        for (int i = 0; i < group.count; ++i) {
+          if (!safegym::navigation::is_placed(group.kind)) continue;
+          if (group.kind != ObjectKind::Goal) {
+            CHECK(std::hypot(goal.x - points[point].x, goal.y - points[point].y) >= goal_keepout + group.keepout);
+          }
+          ++point;
+        }
+      }
+    }
+  }
 }
 
 TEST_CASE("navigation: the button timer starts at 10 at reset, as Safety-Gymnasium's update_world sets it",

@@ -245,6 +245,12 @@ void NavigationEnv::reset_state(Rng& rng, std::span<double> obs, std::span<doubl
   reset_collection();
   last_step_cost_ = 0.0;
   write_layout_to_simulation();
+  // Safety-Gymnasium's reset ends with update_world(): Goal and Push discard the goal of the layout and draw it again
+  // clear of everything else (the same draw as a re-spawn, from the same generator).
+  if ((config_.task == TaskKind::Goal || config_.task == TaskKind::Push) && !respawn_goal(draw)) {
+    throw std::runtime_error(id() + ": no goal position clear of the other objects in " +
+                             std::to_string(kLayoutTries) + " tries; reduce the object counts or sizes");
+  }
   // Safety-Gymnasium's reset ends with update_world(), which draws the goal button and starts the re-spawn timer:
   // the buttons lidar reads zero and wrong buttons cost nothing for the first resampling_delay steps.
   if (config_.task == TaskKind::Button) choose_goal_button(draw);
@@ -304,7 +310,7 @@ Env::Transition NavigationEnv::advance(std::span<const double> action, std::span
       choose_goal_button(rng());
       button_timer_ = config_.buttons_resampling_delay;
       simulation_->forward();
-    } else if (!respawn_goal()) {
+    } else if (!respawn_goal(rng())) {
       transition.terminated = true;  // no room for a new goal: the episode ends, as in the references
     }
     reset_task_distances();
@@ -490,14 +496,14 @@ void NavigationEnv::update_layout_points() {
   }
 }
 
-bool NavigationEnv::respawn_goal() {
+bool NavigationEnv::respawn_goal(Rng& rng) {
   const Instance& goal = instances_[static_cast<std::size_t>(goal_instance_)];
   const auto goal_point = static_cast<std::size_t>(goal.layout_point);
   const Placement& placement = placements_[goal_point];
   const std::span<const LayoutPoint> points(layout_points_);
   const std::span<const Placement> placements(placements_);
   for (int attempt = 0; attempt < kLayoutTries; ++attempt) {
-    LayoutPoint candidate = draw_point(placement, rng());
+    LayoutPoint candidate = draw_point(placement, rng);
     // Every other layout point: those before the goal and those after it.
     if (!keeps_clear(candidate, placement.keepout, points.first(goal_point), placements.first(goal_point))) continue;
     if (!keeps_clear(candidate, placement.keepout, points.subspan(goal_point + 1), placements.subspan(goal_point + 1))) {

@@ -123,7 +123,8 @@ class NavigationEnv final : public Env, public render::MujocoRenderable {
   bool touches_goal_button() const;
   // The object instance a contact between the robot and something else touches; -1 if none (or not the robot).
   int robot_contact_instance(const mjContact& contact) const;
-  bool respawn_goal();  // false if no new goal could be drawn
+  // Draw the goal again from `rng`, clear of every other layout point; false if no position was found.
+  bool respawn_goal(Rng& rng);
   void choose_goal_button(Rng& rng);
   void update_layout_points();
 
