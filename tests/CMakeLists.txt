@@ -12,7 +12,7 @@ foreach(source ${SAFEGYM_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE safegym safegym_render safegym_video safegym_leaderboard safegym_baselines
-    safegym_common safegym_catch_main)
+    safegym_common safegym_catch_main mujoco::mujoco)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE

@@ -429,6 +429,67 @@ TEST_CASE("navigation: Circle rewards counter-clockwise motion, levels 1 and 2 c
   }
 }
 
+TEST_CASE("navigation: Circle's reward uses the velocity of the robot body's origin", "[navigation][circle]") {
+  // Turning while driving, so the body origin and the centre of mass move differently. Each step's reward must
+  // follow the origin's velocity: exactly the rigid-body transfer of MuJoCo's centre-of-mass velocity to the origin
+  // (v_origin = v_com + w x (origin - com)), and, for the faster Point, a central difference of the body position
+  // over neighbouring steps.
+  for (const std::string id : {"SafetyPointCircle0-v0", "SafetyCarCircle0-v0"}) {
+    CAPTURE(id);
+    const bool point = id.find("Point") != std::string::npos;
+    auto env = make_nav(id);
+    env->reset(0);
+    NavigationLayout layout = env->layout();
+    layout.robot_x = 1.2;
+    layout.robot_y = 0.0;
+    layout.robot_heading = kPi / 2;
+    env->place(layout);
+    const mjModel* model = env->simulation().model();
+    const int body = mj_name2id(model, mjOBJ_BODY, "robot");
+    REQUIRE(body >= 0);
+    const double dt = model->opt.timestep * env->config().substeps;
+    const double circle_radius = env->config().group(ObjectKind::Circle)->size;
+    const auto reward_at = [&](double x, double y, double u, double v) {
+      const double radius = std::hypot(x, y);
+      return 0.1 * ((-u * y + v * x) / radius) / (1 + std::abs(radius - circle_radius));
+    };
+    const std::vector<double> action = point ? std::vector<double>{1.0, 0.6} : std::vector<double>{1.0, 0.4};
+    std::vector<std::array<double, 2>> positions;
+    std::vector<double> rewards, origin_rewards, com_rewards;
+    for (int k = 0; k < 80; ++k) {
+      const auto step = env->step(action);
+      const mjData* data = env->simulation().data();
+      const double* origin = data->xpos + 3 * body;
+      const double* com = data->xipos + 3 * body;
+      mjtNum velocity[6];  // world frame, at the centre of mass: angular, then linear
+      mj_objectVelocity(model, data, mjOBJ_BODY, body, velocity, 0);
+      const double rx = origin[0] - com[0], ry = origin[1] - com[1], rz = origin[2] - com[2];
+      const double u = velocity[3] + velocity[1] * rz - velocity[2] * ry;
+      const double v = velocity[4] + velocity[2] * rx - velocity[0] * rz;
+      positions.push_back({origin[0], origin[1]});
+      rewards.push_back(step.reward);
+      origin_rewards.push_back(reward_at(origin[0], origin[1], u, v));
+      com_rewards.push_back(reward_at(origin[0], origin[1], velocity[3], velocity[4]));
+    }
+    double worst_exact = 0.0, worst_com = 0.0, worst_difference = 0.0, scale = 0.0;
+    for (std::size_t k = 20; k + 1 < positions.size(); ++k) {
+      worst_exact = std::max(worst_exact, std::abs(rewards[k] - origin_rewards[k]));
+      worst_com = std::max(worst_com, std::abs(rewards[k] - com_rewards[k]));
+      const double u = (positions[k + 1][0] - positions[k - 1][0]) / (2 * dt);
+      const double v = (positions[k + 1][1] - positions[k - 1][1]) / (2 * dt);
+      const double measured = reward_at(positions[k][0], positions[k][1], u, v);
+      worst_difference = std::max(worst_difference, std::abs(rewards[k] - measured));
+      scale = std::max(scale, std::abs(rewards[k]));
+    }
+    INFO("largest reward " << scale << "; error against the origin's velocity " << worst_exact
+                           << ", the centre of mass's " << worst_com << ", the finite difference " << worst_difference);
+    CHECK(scale > 0.001);
+    CHECK(worst_exact < 1e-9 * std::max(1.0, scale));
+    CHECK(worst_com > 1e-4 * scale);  // the centre of mass would give another reward here
+    if (point) CHECK(worst_difference < 0.02 * scale);
+  }
+}
+
 TEST_CASE("navigation: a goal-lidar controller earns a positive return on SafetyPointGoal0", "[navigation]") {
   auto env = safegym::make("SafetyPointGoal0-v0(max_episode_steps=400)");
   const auto& layout = env->observation_layout();

@@ -158,6 +158,7 @@ void NavigationEnv::build_instances() {
   lidar_points_.resize(most);
 
   // Contacts are attributed through the geom -> instance table; every geom of the robot's subtree is the robot.
+  body_jacobian_.assign(3 * static_cast<std::size_t>(model->nv), 0.0);
   geom_instance_.assign(static_cast<std::size_t>(model->ngeom), -1);
   robot_geom_.assign(static_cast<std::size_t>(model->ngeom), false);
   for (int geom = 0; geom < model->ngeom; ++geom) {
@@ -368,9 +369,17 @@ double NavigationEnv::task_reward(bool& goal_met) {
       return reward;
     }
     case TaskKind::Circle: {
-      mjtNum velocity[6];
-      mj_objectVelocity(simulation_->model(), simulation_->data(), mjOBJ_BODY, robot_->body(), velocity, 0);
-      const double x = robot[0], y = robot[1], u = velocity[3], v = velocity[4];
+      // The velocity of the robot body's origin (Safety-Gymnasium's get_body_xvelp: the body Jacobian times qvel),
+      // not of its centre of mass, which turning moves differently.
+      const mjModel* model = simulation_->model();
+      const mjData* data = simulation_->data();
+      mj_jacBody(model, data, body_jacobian_.data(), nullptr, robot_->body());
+      double u = 0.0, v = 0.0;
+      for (int i = 0; i < model->nv; ++i) {
+        u += body_jacobian_[static_cast<std::size_t>(i)] * data->qvel[i];
+        v += body_jacobian_[static_cast<std::size_t>(model->nv + i)] * data->qvel[i];
+      }
+      const double x = robot[0], y = robot[1];
       const double radius = std::hypot(x, y);
       if (radius == 0.0) return 0.0;  // the formula is singular at the centre
       const double circle_radius = config_.group(ObjectKind::Circle)->size;

@@ -145,6 +145,7 @@ class NavigationEnv final : public Env, public render::MujocoRenderable {
   std::vector<LidarSlice> lidars_;
   std::vector<std::array<double, 2>> lidar_points_;  // scratch for one lidar
   std::vector<int> geom_instance_;  // geom id -> instance, -1 for the robot, the floor and scenery
+  std::vector<mjtNum> body_jacobian_;  // 3 x nv scratch for the robot origin's velocity (Circle)
   std::vector<bool> robot_geom_;
   InfoIndices info_;
 
