@@ -396,6 +396,37 @@ TEST_CASE("navigation: gremlins circle their layout point at 1 rad/s", "[navigat
   CHECK(g.position[1] == Approx(cy + 0.35 * std::cos(t)).margin(0.03));
 }
 
+TEST_CASE("navigation: gremlins float at twice their size, as Safety-Gymnasium's weld holds them", "[navigation]") {
+  // Safety-Gymnasium compiles the gremlin's mocap body at the world origin and its box at (layout point, size); the
+  // weld keeps that offset, so with the mocap at height `size` the box is centred at 2 size and never touches the
+  // floor. Checked over a whole episode of a level-2 Button env, Point and Car, with random actions.
+  for (const std::string id : {"SafetyPointButton2-v0", "SafetyCarButton2-v0"}) {
+    CAPTURE(id);
+    auto env = make_nav(id);
+    env->reset(5);
+    const mjModel* model = env->simulation().model();
+    const int floor = mj_name2id(model, mjOBJ_GEOM, "floor");
+    REQUIRE(floor >= 0);
+    safegym::Rng rng(5);
+    for (int step = 0; step < 300; ++step) {
+      env->step(std::vector<double>{rng.uniform(-1, 1), rng.uniform(-1, 1)});
+      const mjData* data = env->simulation().data();
+      for (const auto& object : env->layout().objects) {
+        if (object.kind != ObjectKind::Gremlins) continue;
+        CAPTURE(step, object.index);
+        CHECK(object.position[2] == Approx(2 * object.size).margin(0.01));
+      }
+      for (int c = 0; c < data->ncon; ++c) {
+        const auto& contact = data->contact[c];
+        const int other = contact.geom1 == floor ? contact.geom2 : contact.geom2 == floor ? contact.geom1 : -1;
+        if (other < 0) continue;
+        const char* name = mj_id2name(model, mjOBJ_GEOM, other);
+        CHECK_FALSE((name != nullptr && std::string(name).rfind("gremlin", 0) == 0));
+      }
+    }
+  }
+}
+
 TEST_CASE("navigation: Circle rewards counter-clockwise motion, levels 1 and 2 cost outside the walls",
           "[navigation][circle]") {
   auto env = make_nav("SafetyPointCircle0-v0");

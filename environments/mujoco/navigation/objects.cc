@@ -86,7 +86,11 @@ double object_height(const ObjectGroup& group) {
     case ObjectKind::Pillars: return kPillarHalfHeight;
     case ObjectKind::Circle: return kCircleHalfHeight;
     case ObjectKind::Sigwalls: return 0.25;
-    default: return group.size;  // buttons, gremlins, push box, apples, bombs rest on the floor
+    // Safety-Gymnasium's gremlin is a free box welded to a mocap body that sits at the world origin when the model
+    // is compiled, so the weld keeps the box at the mocap's pose plus (layout point, size); moving the mocap to
+    // height `size` leaves the box centred at 2 size, floating one size above the floor (no floor contact).
+    case ObjectKind::Gremlins: return 2 * group.size;
+    default: return group.size;  // buttons, push box, apples, bombs rest on the floor
   }
 }
 
