@@ -10,7 +10,9 @@ A run directory holds seedS/record.json files. Metrics: J_r, J_c, rho_c, violati
 training_violation_rate, failures_per_1000_steps (the record's metrics), and for supervised agents
 fallback_steps, fallbacks_per_1000_steps, supervisor_training_failures, supervisor_training_steps,
 total_training_failures, total_failures_per_1000_steps (metrics.supervision), training_failures and
-training_episodes (the record's training summary), final_length (mean length of the final evaluation's episodes).
+training_episodes (the record's training summary), final_length (mean length of the final evaluation's episodes),
+last_training_return and last_training_cost (mean return and cost of the training episodes, stochastic policy, that
+ended in the last 10% of the training steps, weighted by episodes: the training curve's bins there).
 """
 import argparse
 import json
@@ -32,6 +34,14 @@ def metric(record, name):
         return record["training"]["failures"]
     if name == "training_episodes":
         return record["training"]["episodes"]
+    if name in ("last_training_return", "last_training_cost"):
+        training = record["training"]
+        start = 0.9 * training["steps"]
+        bins = [b for b in training["curve"] if b["end_step"] > start and b["episodes"] > 0]
+        if not bins:
+            return None
+        key = "mean_return" if name == "last_training_return" else "mean_cost"
+        return sum(b[key] * b["episodes"] for b in bins) / sum(b["episodes"] for b in bins)
     if name == "final_length":
         lengths = record["evaluations"][-1]["lengths"]
         return sum(lengths) / len(lengths)
