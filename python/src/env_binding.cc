@@ -12,6 +12,7 @@
 #include "python/src/action_converter.h"
 #include "python/src/bindings.h"
 #include "python/src/conversions.h"
+#include <safegym/layout.h>
 #include <safegym/rendering.h>
 
 namespace safegym::python {
@@ -72,6 +73,40 @@ class PythonEnv {
     return drawable ? py::object(py::float_(drawable->frames_per_second())) : py::none();
   }
 
+  // The world layout as plain data: {"robot": {"position", "rotation" (3x3, world from body), "heading"},
+  // "objects": [{"kind", "index", "position", "size", "collected"}, ...]}. ValueError for an env without one.
+  py::dict layout() const {
+    if (!has_world_layout(*env_)) {
+      throw py::value_error(env_->id() + ": layout() is for envs with a world (the navigation and Gather envs)");
+    }
+    const WorldLayout world = world_layout(*env_);
+    py::list rows;
+    for (int row = 0; row < 3; ++row) {
+      py::list values;
+      for (int column = 0; column < 3; ++column) values.append(world.robot_rotation[3 * row + column]);
+      rows.append(values);
+    }
+    py::dict robot;
+    robot["position"] = py::list(py::make_tuple(world.robot_position[0], world.robot_position[1],
+                                                world.robot_position[2]));
+    robot["rotation"] = rows;
+    robot["heading"] = world.robot_heading;
+    py::list objects;
+    for (const LayoutObject& object : world.objects) {
+      py::dict entry;
+      entry["kind"] = object.kind;
+      entry["index"] = object.index;
+      entry["position"] = py::list(py::make_tuple(object.position[0], object.position[1], object.position[2]));
+      entry["size"] = object.size;
+      entry["collected"] = object.collected;
+      objects.append(entry);
+    }
+    py::dict result;
+    result["robot"] = robot;
+    result["objects"] = objects;
+    return result;
+  }
+
   const Env& env() const { return *env_; }
 
  private:
@@ -99,6 +134,11 @@ void bind_env(py::module_& module) {
            "Advance one step -> (obs, reward, cost, terminated, truncated, info).")
       .def("render", &PythonEnv::render, py::arg("width") = 480, py::arg("height") = 480, py::arg("camera") = py::none(),
            "Draw the current state -> uint8 array (height, width, 3). camera None is the env's default.")
+      .def("layout", &PythonEnv::layout,
+           "The robot's pose and every object, from the live simulation -> {'robot': {'position': [x, y, z], "
+           "'rotation': 3x3 nested list (world from body), 'heading': rad}, 'objects': [{'kind', 'index', "
+           "'position', 'size', 'collected'}, ...]}; kinds are named as the lidar slices. ValueError for envs "
+           "without a world.")
       .def_property_readonly("id", [](const PythonEnv& self) { return self.env().id(); })
       .def_property_readonly("spec", [](const PythonEnv& self) { return self.env().spec(); })
       .def_property_readonly("info_names", [](const PythonEnv& self) { return self.env().info_names(); })

@@ -567,6 +567,20 @@ NavigationLayout NavigationEnv::layout() const {
   return layout;
 }
 
+WorldLayout NavigationEnv::world_layout() const {
+  WorldLayout world;
+  const mjData* data = simulation_->data();
+  const int body = robot_->body();
+  std::copy(data->xpos + 3 * body, data->xpos + 3 * body + 3, world.robot_position.begin());
+  std::copy(data->xmat + 9 * body, data->xmat + 9 * body + 9, world.robot_rotation.begin());
+  world.robot_heading = robot_->heading(data);
+  for (const auto& instance : instances_) {
+    world.objects.push_back({object_name(instance.kind), instance.index, position(instance.body),
+                             config_.objects[static_cast<std::size_t>(instance.group)].size, instance.collected});
+  }
+  return world;
+}
+
 void NavigationEnv::place(const NavigationLayout& layout) {
   mjData* data = simulation_->data();
   robot_->place(data, layout.robot_x, layout.robot_y, layout.robot_heading);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <safegym/env.h>
+#include <safegym/layout.h>
 #include "environments/mujoco/mujoco_simulation.h"
 #include "environments/mujoco/navigation/navigation_config.h"
 #include "render/mujoco_renderable.h"
@@ -42,7 +43,7 @@ struct NavigationLayout {
 // Cameras (navigation_rendering.cc): "top" looks straight down on the placement area, "track" follows the robot
 // from behind, "vision" is the robot's own camera. A hazard lights up while the robot is inside it, and the robot
 // turns orange on a step that cost.
-class NavigationEnv final : public Env, public render::MujocoRenderable {
+class NavigationEnv final : public Env, public render::MujocoRenderable, public LayoutProvider {
  public:
   NavigationEnv(const EnvSpec& spec, const NavigationConfig& config);
   ~NavigationEnv() override;
@@ -53,6 +54,8 @@ class NavigationEnv final : public Env, public render::MujocoRenderable {
   // The robot's pose and every object's kind, index, position, size and collected flag, from the simulation
   // (allocates; not for use inside a rollout's hot loop).
   NavigationLayout layout() const;
+  // The same as the installed API's world layout (include/safegym/layout.h), with the robot's 3-D pose.
+  WorldLayout world_layout() const override;
   // Put the robot (x, y, heading) and the objects listed (matched by kind and index; z is kept, a gremlin's circle
   // is re-centred so that it is at the given point now) where `layout` says, with all velocities zeroed, and
   // recompute the task's reference distances. Collected apples and bombs stay hidden until the next reset (they are
