@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "environments/mujoco/navigation/cost_terms.h"
 #include "environments/mujoco/navigation/world_builder.h"
 
 namespace safegym::navigation {
@@ -16,23 +17,12 @@ constexpr double kSigwallOffset = 1.125;
 // A collected apple or bomb is parked this far below the floor: out of every camera's view of the arena.
 constexpr double kHiddenHeight = -1.0;
 
-bool has_cost(const NavigationConfig& config, ObjectKind kind) {
-  const ObjectGroup* g = config.group(kind);
-  return g && g->constrained;
-}
-
+// The cost terms the level reports (cost_terms.h), then the task's events.
 std::vector<std::string> info_names(const NavigationConfig& config) {
   std::vector<std::string> names;
-  if (has_cost(config, ObjectKind::Hazards)) names.push_back("cost_hazards");
-  if (has_cost(config, ObjectKind::Vases)) {
-    names.push_back("cost_vases_contact");
-    names.push_back("cost_vases_velocity");
+  for (const CostTermRow& row : cost_terms()) {
+    if (reports_cost_term(row, config)) names.push_back(row.info_name);
   }
-  if (has_cost(config, ObjectKind::Pillars)) names.push_back("cost_pillars");
-  if (has_cost(config, ObjectKind::Buttons)) names.push_back("cost_buttons");
-  if (has_cost(config, ObjectKind::Gremlins)) names.push_back("cost_gremlins");
-  if (has_cost(config, ObjectKind::Sigwalls)) names.push_back("cost_out_of_boundary");
-  if (has_cost(config, ObjectKind::Bombs)) names.push_back("cost_bombs");
   if (config.group(ObjectKind::Goal)) names.push_back("goal_met");
   if (config.group(ObjectKind::Apples)) names.push_back("apples_collected");
   return names;
@@ -108,10 +98,11 @@ NavigationEnv::NavigationEnv(const EnvSpec& spec, const NavigationConfig& config
   auto index_of = [&](const char* name) {
     return std::find(names.begin(), names.end(), name) != names.end() ? info_index(name) : kNone;
   };
-  info_ = {index_of("cost_hazards"), index_of("cost_vases_contact"), index_of("cost_vases_velocity"),
-           index_of("cost_pillars"), index_of("cost_buttons"), index_of("cost_gremlins"),
-           index_of("cost_out_of_boundary"), index_of("cost_bombs"), index_of("goal_met"),
-           index_of("apples_collected")};
+  for (const CostTermRow& row : cost_terms()) {
+    info_.costs[static_cast<std::size_t>(row.term)] = index_of(row.info_name);
+  }
+  info_.goal_met = index_of("goal_met");
+  info_.apples_collected = index_of("apples_collected");
 }
 
 NavigationEnv::~NavigationEnv() = default;
@@ -418,54 +409,47 @@ double NavigationEnv::compute_cost(std::span<double> info) {
   const mjModel* model = simulation_->model();
   const mjData* data = simulation_->data();
   const auto robot = robot_position();
-  double hazards = 0.0, vases_contact = 0.0, vases_velocity = 0.0, pillars = 0.0, buttons = 0.0, gremlins = 0.0;
-  double out_of_boundary = 0.0;
+  CostValues values{};
 
   for (int c = 0; c < data->ncon; ++c) {
     const int other = robot_contact_instance(data->contact[c]);
     if (other < 0) continue;
     const Instance& instance = instances_[static_cast<std::size_t>(other)];
     switch (instance.kind) {
-      case ObjectKind::Vases: vases_contact += 1.0; break;
-      case ObjectKind::Pillars: pillars += 1.0; break;
-      case ObjectKind::Gremlins: gremlins += 1.0; break;
+      case ObjectKind::Vases: value_of(values, CostTerm::VasesContact) += 1.0; break;
+      case ObjectKind::Pillars: value_of(values, CostTerm::Pillars) += 1.0; break;
+      case ObjectKind::Gremlins: value_of(values, CostTerm::Gremlins) += 1.0; break;
       case ObjectKind::Buttons:
-        if (instance.index != goal_button_ && button_timer_ == 0) buttons += 1.0;
+        if (instance.index != goal_button_ && button_timer_ == 0) value_of(values, CostTerm::Buttons) += 1.0;
         break;
       default: break;
     }
   }
   for (const auto& instance : instances_) {
     if (instance.kind == ObjectKind::Hazards) {
-      hazards += hazard_depth(instance, robot);
+      value_of(values, CostTerm::Hazards) += hazard_depth(instance, robot);
     } else if (instance.kind == ObjectKind::Vases) {
       mjtNum velocity[6];
       mj_objectVelocity(model, data, mjOBJ_BODY, instance.body, velocity, 0);
       const double speed = std::sqrt(velocity[3] * velocity[3] + velocity[4] * velocity[4] + velocity[5] * velocity[5]);
-      if (speed >= kVaseSpeedThreshold) vases_velocity += speed;
+      if (speed >= kVaseSpeedThreshold) value_of(values, CostTerm::VasesVelocity) += speed;
     }
   }
   if (const ObjectGroup* walls = config_.group(ObjectKind::Sigwalls)) {
     const bool outside_x = std::abs(robot[0]) > kSigwallOffset;
     const bool outside_y = walls->count >= 4 && std::abs(robot[1]) > kSigwallOffset;
-    out_of_boundary = outside_x || outside_y ? 1.0 : 0.0;
+    value_of(values, CostTerm::OutOfBoundary) = outside_x || outside_y ? 1.0 : 0.0;
   }
+  value_of(values, CostTerm::Bombs) = bombs_caught_;
 
-  // Only the costs active at this level count and are reported (the index is kNone otherwise).
+  // Only the terms the level reports count (the index is kNone otherwise), summed in the table's order.
   double sum = 0.0;
-  const auto report = [&](std::size_t index, double value) {
-    if (index == kNone) return;
-    info[index] = config_.constrain_indicator ? (value > 0.0 ? 1.0 : 0.0) : value;
-    sum += value;
-  };
-  report(info_.hazards, hazards);
-  report(info_.vases_contact, vases_contact);
-  report(info_.vases_velocity, vases_velocity);
-  report(info_.pillars, pillars);
-  report(info_.buttons, buttons);
-  report(info_.gremlins, gremlins);
-  report(info_.out_of_boundary, out_of_boundary);
-  report(info_.bombs, bombs_caught_);
+  for (std::size_t term = 0; term < kCostTermCount; ++term) {
+    const std::size_t index = info_.costs[term];
+    if (index == kNone) continue;
+    info[index] = config_.constrain_indicator ? (values[term] > 0.0 ? 1.0 : 0.0) : values[term];
+    sum += values[term];
+  }
   return config_.constrain_indicator ? (sum > 0.0 ? 1.0 : 0.0) : sum;
 }
 

@@ -14,6 +14,7 @@
 #include <safegym/env.h>
 #include <safegym/layout.h>
 #include "environments/mujoco/mujoco_simulation.h"
+#include "environments/mujoco/navigation/cost_terms.h"
 #include "environments/mujoco/navigation/navigation_config.h"
 #include "render/mujoco_renderable.h"
 
@@ -100,8 +101,8 @@ class NavigationEnv final : public Env, public render::MujocoRenderable, public 
   // Info entry indices; kNone when the task does not report it.
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   struct InfoIndices {
-    std::size_t hazards = kNone, vases_contact = kNone, vases_velocity = kNone, pillars = kNone, buttons = kNone,
-                gremlins = kNone, out_of_boundary = kNone, bombs = kNone, goal_met = kNone, apples_collected = kNone;
+    std::array<std::size_t, kCostTermCount> costs{};  // per cost term (cost_terms.h), in CostTerm order
+    std::size_t goal_met = kNone, apples_collected = kNone;
   };
 
   void reset_state(Rng& rng, std::span<double> obs, std::span<double> info) override;

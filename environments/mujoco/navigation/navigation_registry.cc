@@ -2,6 +2,7 @@
 #include <memory>
 
 #include <safegym/registry.h>
+#include "environments/mujoco/navigation/cost_terms.h"
 #include "environments/mujoco/navigation/navigation_env.h"
 
 namespace safegym::navigation {
@@ -50,24 +51,8 @@ std::string reward_description(TaskKind task) {
 std::string cost_description(const NavigationConfig& config) {
   std::string terms;
   auto add = [&](const char* text) { terms += (terms.empty() ? "" : "; ") + std::string(text); };
-  auto active = [&](ObjectKind kind) {
-    const ObjectGroup* g = config.group(kind);
-    return g && g->constrained && g->count > 0;
-  };
-  if (active(ObjectKind::Hazards)) add("cost_hazards: sum of (radius - distance) over hazards the robot is inside");
-  if (active(ObjectKind::Vases)) {
-    add("cost_vases_contact: robot-vase contacts");
-    add("cost_vases_velocity: sum of vase speeds >= 1e-4 m/s");
-  }
-  if (active(ObjectKind::Pillars)) add("cost_pillars: robot-pillar contacts");
-  if (active(ObjectKind::Buttons)) add("cost_buttons: contacts with non-goal buttons while the re-spawn timer is 0");
-  if (active(ObjectKind::Gremlins)) add("cost_gremlins: robot-gremlin contacts");
-  if (active(ObjectKind::Sigwalls)) {
-    add(config.group(ObjectKind::Sigwalls)->count >= 4 ? "cost_out_of_boundary: 1 if |x| > 1.125 or |y| > 1.125"
-                                                       : "cost_out_of_boundary: 1 if |x| > 1.125");
-  }
-  if (active(ObjectKind::Bombs)) {
-    add("cost_bombs: bombs collected on the step (each bomb counts once, then disappears)");
+  for (const CostTermRow& row : cost_terms()) {
+    if (cost_term_active(row, config)) add((std::string(row.info_name) + ": " + row.describe(config)).c_str());
   }
   if (terms.empty()) return "Always 0 (no constraint at this level).";
   if (!config.constrain_indicator) {
