@@ -29,6 +29,11 @@ list(FILTER mujoco_includes EXCLUDE REGEX "libqhull")
 set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${mujoco_includes}")
 find_package(PkgConfig REQUIRED)
 
+# Before any add_subdirectory: bench/ registers its smoke test, and a test added before enable_testing() is dropped.
+if(SAFEGYM_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # Libraries by concern (docs/architecture.md has the rules, scripts/check_layering.py checks them): every target
 # sees include/ (the installed API) and, privately, the repository root for its own internals.
 add_subdirectory(common)        # safegym_common: worker pool (static, internal)
@@ -45,7 +50,6 @@ if(SAFEGYM_WITH_PYTHON)
   add_subdirectory(python)
 endif()
 if(SAFEGYM_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
