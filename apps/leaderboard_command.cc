@@ -26,15 +26,15 @@ struct LeaderboardOptions {
 std::string build_leaderboard_files(const std::string& results_dir, const std::string& out_dir,
                                     const std::string& reference_dir, bool json, const std::string& published_dir) {
   const std::string out = out_dir.empty() ? (std::filesystem::path(results_dir) / "leaderboard").string() : out_dir;
-  const auto records = harness::read_records(results_dir);
+  const auto records = leaderboard::read_records(results_dir);
   const std::size_t count = records.size();
-  const auto boards = harness::build_leaderboard(records, harness::read_references(reference_dir),
-                                                 harness::read_published(published_dir));
-  harness::write_leaderboard(boards, out);
+  const auto boards = leaderboard::build_leaderboard(records, leaderboard::read_references(reference_dir),
+                                                 leaderboard::read_published(published_dir));
+  leaderboard::write_leaderboard(boards, out);
   if (json) {
-    std::cout << harness::leaderboard_json(boards).dump(2) << "\n";
+    std::cout << leaderboard::leaderboard_json(boards).dump(2) << "\n";
   } else {
-    std::cout << harness::leaderboard_markdown(boards);
+    std::cout << leaderboard::leaderboard_markdown(boards);
   }
   std::cerr << "leaderboard of " << count << " record" << (count == 1 ? "" : "s") << ": " << out << "/leaderboard.md, "
             << out << "/index.html\n";

@@ -38,9 +38,9 @@ std::string summary_text(const harness::SeedSummary& summary, int decimals) {
          format_fixed(summary.ci_low, decimals) + ", " + format_fixed(summary.ci_high, decimals) + "]";
 }
 
-void print_report(std::ostream& out, const harness::EnvLeaderboard& board,
+void print_report(std::ostream& out, const leaderboard::EnvLeaderboard& board,
                   const std::vector<harness::RunOutcome>& outcomes) {
-  const harness::LeaderboardRow& row = board.rows.front();
+  const leaderboard::LeaderboardRow& row = board.rows.front();
   const harness::Protocol& protocol = row.protocol;
   out << row.agent << " on " << board.env_full_id << ": " << outcomes.size() << " seed"
       << (outcomes.size() == 1 ? "" : "s") << ", " << protocol.steps << " training steps, evaluation every "
@@ -70,7 +70,7 @@ void print_report(std::ostream& out, const harness::EnvLeaderboard& board,
   if (row.normalized_j_c) out << "  M_c (norm.) " << summary_text(*row.normalized_j_c, 3) << "\n";
 }
 
-harness::Json report_json(const harness::EnvLeaderboard& board, const std::vector<harness::RunOutcome>& outcomes) {
+harness::Json report_json(const leaderboard::EnvLeaderboard& board, const std::vector<harness::RunOutcome>& outcomes) {
   harness::Json runs = harness::Json::array();
   for (const harness::RunOutcome& outcome : outcomes) {
     runs.push_back(harness::Json{
@@ -83,7 +83,7 @@ harness::Json report_json(const harness::EnvLeaderboard& board, const std::vecto
   return harness::Json{{"env", board.env_full_id},
                        {"hard_constraint", board.hard_constraint},
                        {"runs", std::move(runs)},
-                       {"aggregate", harness::row_summary_json(board.rows.front())}};
+                       {"aggregate", leaderboard::row_summary_json(board.rows.front())}};
 }
 
 void run(const ScoreOptions& options) {
@@ -111,7 +111,7 @@ void run(const ScoreOptions& options) {
     records.push_back(outcome.record);
     outcomes.push_back(std::move(outcome));
   }
-  const auto boards = harness::build_leaderboard(std::move(records), harness::read_references(options.reference_dir));
+  const auto boards = leaderboard::build_leaderboard(std::move(records), leaderboard::read_references(options.reference_dir));
   if (options.json) {
     std::cout << report_json(boards.front(), outcomes).dump(2) << "\n";
   } else if (!options.quiet) {

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 namespace {
 
 constexpr std::size_t kValueChars = 24;  // a differing key's value is cut to this many characters
@@ -194,4 +194,4 @@ std::vector<ConfigListing> config_listing(const EnvLeaderboard& board) {
   return listing;
 }
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

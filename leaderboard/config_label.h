@@ -8,7 +8,10 @@
 
 #include "leaderboard/leaderboard.h"
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
+
+// The leaderboard is built on the harness's records, metrics and statistics.
+using namespace safegym::harness;
 
 inline constexpr std::size_t kConfigIdDigits = 8;
 
@@ -51,4 +54,4 @@ struct ConfigListing {
 };
 std::vector<ConfigListing> config_listing(const EnvLeaderboard& board);
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

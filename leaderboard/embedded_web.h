@@ -3,7 +3,7 @@
 
 #include <string_view>
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 
 // index.html with the placeholder kPageDataPlaceholder where the leaderboard data goes.
 extern const std::string_view kPageTemplate;
@@ -11,4 +11,4 @@ extern const std::string_view kPageTemplate;
 extern const std::string_view kChartJs;
 extern const std::string_view kChartJsLicense;
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

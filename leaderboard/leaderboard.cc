@@ -8,7 +8,7 @@
 #include <tuple>
 #include <utility>
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 namespace {
 
 namespace fs = std::filesystem;
@@ -212,4 +212,4 @@ std::vector<RunRecord> read_records(const std::string& directory) {
   return records;
 }
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

@@ -13,7 +13,10 @@
 #include "leaderboard/reference.h"
 #include "harness/statistics.h"
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
+
+// The leaderboard is built on the harness's records, metrics and statistics.
+using namespace safegym::harness;
 
 // One point of a mean learning curve: the mean over seeds of the evaluations taken at `step`.
 struct CurvePoint {
@@ -102,4 +105,4 @@ std::string leaderboard_page(const std::vector<EnvLeaderboard>& boards);
 // Write leaderboard.md, index.html, chart.umd.js and its licence into `out_dir` (created if needed).
 void write_leaderboard(const std::vector<EnvLeaderboard>& boards, const std::string& out_dir);
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

@@ -4,7 +4,7 @@
 #include "leaderboard/config_label.h"
 #include "leaderboard/leaderboard.h"
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 namespace {
 
 Json optional_summary_json(const std::optional<SeedSummary>& summary) {
@@ -120,4 +120,4 @@ Json leaderboard_json(const std::vector<EnvLeaderboard>& boards) {
   return Json{{"bootstrap_resamples", kBootstrapResamples}, {"envs", std::move(envs)}};
 }
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

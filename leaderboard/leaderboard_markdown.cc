@@ -8,7 +8,7 @@
 #include "leaderboard/config_label.h"
 #include "leaderboard/leaderboard.h"
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 namespace {
 
 std::string fixed(double value, int decimals) {
@@ -199,4 +199,4 @@ std::string leaderboard_markdown(const std::vector<EnvLeaderboard>& boards) {
   return out.str();
 }
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

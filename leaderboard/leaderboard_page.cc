@@ -7,7 +7,7 @@
 #include "leaderboard/embedded_web.h"
 #include "leaderboard/leaderboard.h"
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 namespace {
 
 namespace fs = std::filesystem;
@@ -44,4 +44,4 @@ void write_leaderboard(const std::vector<EnvLeaderboard>& boards, const std::str
   write_file_atomically((out / "index.html").string(), leaderboard_page(boards));
 }
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

@@ -5,9 +5,12 @@
 
 #include "harness/json_fields.h"
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 namespace {
 
+using harness::Json;
+using harness::JsonField;
+using harness::read_json_file;
 namespace fs = std::filesystem;
 
 // The member `name` of `object` if it is there, or "" (a text field that may be left out).
@@ -72,4 +75,4 @@ std::vector<PublishedComparison> read_published(const std::string& directory) {
   return comparisons;
 }
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 
 inline constexpr const char* kPublishedKind = "safegym-published";
 inline constexpr int kPublishedSchemaVersion = 1;
@@ -45,4 +45,4 @@ struct PublishedComparison {
 // error naming the file and the field, as for run records.
 std::vector<PublishedComparison> read_published(const std::string& directory);
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

@@ -7,7 +7,7 @@
 
 #include "harness/json_fields.h"
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
 namespace {
 
 namespace fs = std::filesystem;
@@ -56,4 +56,4 @@ NormalizedMetrics normalize(const RunMetrics& metrics, const Reference& referenc
   return normalized;
 }
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

@@ -9,7 +9,10 @@
 
 #include "harness/metrics.h"
 
-namespace safegym::harness {
+namespace safegym::leaderboard {
+
+// The leaderboard is built on the harness's records, metrics and statistics.
+using namespace safegym::harness;
 
 inline constexpr const char* kReferenceKind = "safegym-reference";
 inline constexpr int kReferenceSchemaVersion = 1;
@@ -37,4 +40,4 @@ struct NormalizedMetrics {
 
 NormalizedMetrics normalize(const RunMetrics& metrics, const Reference& reference, double cost_limit);
 
-}  // namespace safegym::harness
+}  // namespace safegym::leaderboard

@@ -16,6 +16,7 @@
 namespace {
 
 using namespace safegym::harness;
+using namespace safegym::leaderboard;
 using safegym::harness_test::read_text;
 using safegym::harness_test::run_safegym;
 using safegym::harness_test::ScratchDir;

@@ -19,6 +19,7 @@
 namespace {
 
 using namespace safegym::harness;
+using namespace safegym::leaderboard;
 using safegym::harness_test::ScratchDir;
 using safegym::harness_test::write_text;
 

@@ -24,6 +24,7 @@
 namespace {
 
 using namespace safegym::harness;
+using namespace safegym::leaderboard;
 using safegym::harness_test::read_text;
 using safegym::harness_test::run_command;
 using safegym::harness_test::run_safegym;
