@@ -3,8 +3,8 @@
 # settings (baselines/configs/tuned/SafetyPointGoal1-v0/: 256x256 networks, update-to-data ratio 1, lr 1e-3,
 # batch 256, tau 0.005): the toolkit's SAC-Lag, which is the per-step form (wcsac at risk level 1, k = 0, the same
 # settings as the WCSAC rows), WCSAC at risk levels 0.9 and 0.1, and WCSAC+ at 0.1; STEPS env steps each (default
-# 1e5, the largest budget whose 20 runs fit in about two sessions here: one run takes about 15 min on one core),
-# SEEDS default 0-4 (the toolkit's 5), evaluated every 10000 steps on 20 episodes. Records go to
+# 1e5; the first two runs took 52 and 68 min of wall time each on this shared 2-core machine, so the 20 runs need
+# several sessions), SEEDS default 0-4 (the toolkit's 5), evaluated every 10000 steps on 20 episodes. Records go to
 # leaderboard/results/SafetyPointGoal1-v0/wcsac_comparison/LABEL/seedS/. Resumable: a run whose record exists is
 # left alone, a run whose checkpoint exists continues from it (checkpoints every 20000 steps; they hold the replay
 # buffer, about 50 MB, so they are not committed: a run cut by the end of a session continues from its last local
