@@ -90,8 +90,10 @@ void RolloutBuffer::serialize(harness::StateArchive& archive) {
       archive.fail("rollout buffer of " + std::to_string(size) + " steps for one env, expected at most "
                    "steps_per_epoch / num_envs = " + std::to_string(segment_size()));
     }
-    segment.size = static_cast<int>(size);
-    segment.path_start = static_cast<int>(path_start);
+    if (archive.loading()) {
+      segment.size = static_cast<int>(size);
+      segment.path_start = static_cast<int>(path_start);
+    }
     auto columns = [&](Matrix<Real>& matrix, std::string_view what) {
       archive.f32s({matrix.data() + matrix.rows() * segment.begin, static_cast<std::size_t>(matrix.rows() * segment.size)},
                    what);

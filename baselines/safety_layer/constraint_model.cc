@@ -73,7 +73,7 @@ void ConstraintSamples::serialize(harness::StateArchive& archive) {
   if (size < 0 || size > capacity()) {
     archive.fail(std::to_string(size) + " constraint samples, expected 0 to " + std::to_string(capacity()));
   }
-  size_ = static_cast<int>(size);
+  if (archive.loading()) size_ = static_cast<int>(size);
   archive.f32s(leading_columns(observations_, size_), "constraint sample observations");
   archive.f32s(leading_columns(actions_, size_), "constraint sample actions");
   archive.f32s(leading_columns(costs_, size_), "constraint sample costs");
