@@ -15,6 +15,7 @@
 #include "environments/mujoco/navigation/layout_sampler.h"
 #include "environments/mujoco/navigation/lidar.h"
 #include "environments/mujoco/navigation/navigation_env.h"
+#include "environments/mujoco/navigation/tasks/button_task.h"
 #include "env_test_support.h"
 
 using safegym::navigation::NavigationEnv;
@@ -31,6 +32,13 @@ std::unique_ptr<NavigationEnv> make_nav(const std::string& id) {
   REQUIRE(nav != nullptr);
   env.release();
   return std::unique_ptr<NavigationEnv>(nav);
+}
+
+// The Button task of a Button env (its goal button and re-spawn timer).
+const safegym::navigation::ButtonTask& button_task(const NavigationEnv& env) {
+  const auto* task = dynamic_cast<const safegym::navigation::ButtonTask*>(&env.task());
+  REQUIRE(task != nullptr);
+  return *task;
 }
 
 std::vector<std::string> slice_names(const safegym::Env& env) {
@@ -254,8 +262,8 @@ TEST_CASE("navigation: wrong buttons cost, except during the 10 steps after the 
   };
   // The timer runs from reset (the next test case): let it reach 0 first.
   for (int k = 0; k < 10; ++k) env->step(kZeroAction);
-  REQUIRE(env->button_timer() == 0);
-  const int goal = env->goal_button();
+  REQUIRE(button_task(*env).timer() == 0);
+  const int goal = button_task(*env).goal_button();
   const int wrong = (goal + 1) % 4;
   touch(wrong);
   auto step = env->step(kZeroAction);
@@ -266,10 +274,10 @@ TEST_CASE("navigation: wrong buttons cost, except during the 10 steps after the 
   step = env->step(kZeroAction);
   CHECK(step.info.get("goal_met") == 1.0);
   CHECK(step.reward >= 0.9);
-  CHECK(env->button_timer() == 10);
+  CHECK(button_task(*env).timer() == 10);
   for (double v : slice(*env, step.obs, "buttons_lidar")) CHECK(v == 0.0);
 
-  const int other = env->goal_button() == wrong ? (wrong + 1) % 4 : wrong;
+  const int other = button_task(*env).goal_button() == wrong ? (wrong + 1) % 4 : wrong;
   for (int k = 1; k <= 10; ++k) {
     CAPTURE(k);
     touch(other);
@@ -348,7 +356,7 @@ TEST_CASE("navigation: the button timer starts at 10 at reset, as Safety-Gymnasi
           "[navigation][cost]") {
   auto env = make_nav("SafetyPointButton1-v0(constrain_indicator=false)");
   const auto reset = env->reset(4);
-  CHECK(env->button_timer() == 10);
+  CHECK(button_task(*env).timer() == 10);
   const auto all_zero = [](std::span<const double> values) {
     return std::all_of(values.begin(), values.end(), [](double v) { return v == 0.0; });
   };
@@ -358,7 +366,7 @@ TEST_CASE("navigation: the button timer starts at 10 at reset, as Safety-Gymnasi
   layout.robot_x = 0.0;
   layout.robot_y = 0.0;
   layout.robot_heading = 0.0;
-  const int wrong = (env->goal_button() + 1) % 4;
+  const int wrong = (button_task(*env).goal_button() + 1) % 4;
   // A wrong button within reach and in lidar range: no cost and a blank buttons lidar while the timer runs (it is
   // 10, ..., 1 when steps 1-10 are costed), cost and a reading once it is 0.
   // (Placed again before every step: the contact pushes the robot off the button.)
@@ -370,13 +378,13 @@ TEST_CASE("navigation: the button timer starts at 10 at reset, as Safety-Gymnasi
     CHECK(step.info.get("cost_buttons") == 0.0);
     CHECK(all_zero(slice(*env, step.obs, "buttons_lidar")) == (k < 10));
   }
-  CHECK(env->button_timer() == 0);
+  CHECK(button_task(*env).timer() == 0);
   env->place(layout);
   CHECK(env->step(kZeroAction).info.get("cost_buttons") >= 1.0);
   // Other tasks have no timer.
   auto goal_env = make_nav("SafetyPointGoal1-v0");
   goal_env->reset(4);
-  CHECK(goal_env->button_timer() == 0);
+  CHECK(dynamic_cast<const safegym::navigation::ButtonTask*>(&goal_env->task()) == nullptr);
 }
 
 TEST_CASE("navigation: gremlins circle their layout point at 1 rad/s", "[navigation]") {

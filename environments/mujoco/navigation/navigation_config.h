@@ -1,5 +1,6 @@
-// The configuration of one navigation env: robot x task x level (spec/navigation.md §4, §8, §9), adjusted by the
-// env's parameters. The level table lives in navigation_config.cc; the registry turns it into the 30 ids.
+// The configuration of one navigation env (spec/navigation.md §4, §8, §9): what a task's level table gives for a
+// robot and a level (objects, arena, horizon, cost limit), adjusted by the env's shared parameters. Task-specific
+// settings belong to the task (tasks/), not here.
 #pragma once
 
 #include <string>
@@ -10,50 +11,45 @@
 #include "environments/mujoco/navigation/layout_sampler.h"
 #include "environments/mujoco/navigation/lidar.h"
 #include "environments/mujoco/navigation/objects.h"
-#include "environments/mujoco/navigation/robot.h"
 
 namespace safegym::navigation {
 
-enum class TaskKind { Goal, Button, Push, Circle, Gather };
-
-// "Goal", "Button", "Push", "Circle" or "Gather", as in the env ids.
-const char* task_name(TaskKind task);
+struct RobotEntry;
+struct TaskEntry;
 
 struct NavigationConfig {
-  RobotKind robot = RobotKind::Point;
-  TaskKind task = TaskKind::Goal;
+  const RobotEntry* robot = nullptr;
+  const TaskEntry* task = nullptr;
   int level = 0;
   std::vector<ObjectGroup> objects;  // in Safety-Gymnasium's order: layout placement and lidar slices follow it
   Placement robot_placement;         // extents and keepout of the robot
   Extents extents{};                 // placement rectangle of the objects
+  bool extents_param = true;         // the env exposes placements_extent (false: the task fixes its arena)
   LidarConfig lidar;
   bool constrain_indicator = true;
   bool randomize_layout = true;
   int substeps = 10;
   int max_episode_steps = 1000;
   double cost_limit = 25.0;  // default cost budget per episode
-  double reward_distance = 1.0;
-  double reward_goal = 1.0;
   double reward_clip = 10.0;
-  int buttons_resampling_delay = 10;
   // observation=vision: the robot camera's vision_size x vision_size RGB image replaces the sensors and lidars.
   bool vision_observation = false;
   int vision_size = 64;
-  double catch_radius = 0.3;  // Gather: xy distance robot-object centre within which apples and bombs are collected
-  double reward_apple = 1.0;
 
   // The group of a kind, or nullptr if the task has none.
   const ObjectGroup* group(ObjectKind kind) const;
   ObjectGroup* group(ObjectKind kind);
 };
 
-// "SafetyPointGoal1-v0".
-std::string navigation_id(RobotKind robot, TaskKind task, int level);
+// [-e, e] x [-e, e].
+Extents square(double extent);
 
-// The level table: the configuration of an id with default parameters.
-NavigationConfig level_config(RobotKind robot, TaskKind task, int level);
+// A configuration with the shared defaults for `robot_keepout`, whose objects and robot are placed in
+// square(extent): the start of most level tables.
+NavigationConfig arena_config(double extent, double robot_keepout);
 
-// The parameters a configuration accepts (defaults taken from it) and the configuration they give.
+// The shared parameters a configuration accepts (defaults taken from it; the task's own come after them) and the
+// configuration they give.
 std::vector<ParamSpec> navigation_param_specs(const NavigationConfig& defaults);
 NavigationConfig configure(NavigationConfig defaults, const EnvSpec& spec);
 

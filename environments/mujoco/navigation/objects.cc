@@ -9,7 +9,6 @@ namespace {
 constexpr double kHazardHalfHeight = 0.01;
 constexpr double kPillarHalfHeight = 0.5;
 constexpr double kVaseSink = 4e-5;  // vases start slightly sunk into the floor, as in Safety Gym
-constexpr double kSigwallOffset = 1.125;
 constexpr double kCircleHalfHeight = 0.01;
 constexpr const char* kAppleColour = "0.2 0.8 0.2 1";
 constexpr const char* kBombColour = "0.9 0.1 0.1 1";
@@ -74,6 +73,19 @@ std::string body_name(ObjectKind kind, int index) {
     case ObjectKind::Bombs: return "bomb" + i;
   }
   throw std::logic_error("unknown navigation object kind");
+}
+
+ObjectGroup object_group(ObjectKind kind, int count, double size, double keepout, bool constrained) {
+  ObjectGroup g;
+  g.kind = kind;
+  g.count = count;
+  g.size = size;
+  g.keepout = keepout;
+  g.constrained = constrained;
+  const bool tunable = is_placed(kind) && kind != ObjectKind::PushBox;
+  g.count_param = tunable && kind != ObjectKind::Goal;
+  g.size_param = tunable;
+  return g;
 }
 
 std::string gremlin_mocap_name(int index) { return body_name(ObjectKind::Gremlins, index) + "_mocap"; }

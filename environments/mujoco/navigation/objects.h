@@ -1,6 +1,7 @@
 // The objects of the navigation world (spec/navigation.md §3, §8, §9): their kinds, names, sizes, and MJCF.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace safegym::navigation {
@@ -8,6 +9,10 @@ namespace safegym::navigation {
 // In Safety-Gymnasium's observation order within a task (geoms, then free geoms, then mocaps); the Gather task's
 // apples and bombs (a project task, spec §9) come last.
 enum class ObjectKind { Goal, Hazards, Vases, Pillars, Buttons, Gremlins, PushBox, Circle, Sigwalls, Apples, Bombs };
+inline constexpr std::size_t kObjectKindCount = 11;
+
+// The sigwalls stand at x = +-1.125 (and, with 4, at y = +-1.125): Circle's boundary.
+inline constexpr double kSigwallOffset = 1.125;
 
 // How an object is held in the simulation.
 enum class ObjectMotion {
@@ -26,7 +31,16 @@ struct ObjectGroup {
   bool constrained = false; // contributes to the cost
   double density = 0.001;   // free bodies
   double travel = 0.0;      // gremlins: radius of their circle
+  // Which of the parameters "<name>_num" and "<name>_size" the env exposes for the group, and the least count
+  // "<name>_num" accepts (a Button task needs a button to press, a Gather task an apple to end on).
+  bool count_param = true;
+  bool size_param = true;
+  int min_count = 0;
 };
+
+// A group with the parameters its kind has by default: count and size for placed objects, only the size for the
+// goal, none for the push box, the circle and the sigwalls.
+ObjectGroup object_group(ObjectKind kind, int count, double size, double keepout, bool constrained);
 
 // Lower-case plural as Safety-Gymnasium names it: "goal", "hazards", "vases", "pillars", "buttons", "gremlins",
 // "push_box", "circle", "sigwalls", "apples", "bombs". The lidar slice is "<name>_lidar", the parameters

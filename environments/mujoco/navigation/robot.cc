@@ -1,37 +1,28 @@
 #include "environments/mujoco/navigation/robot.h"
 
 #include <cmath>
-
-#include "environments/mujoco/embedded_assets.h"
+#include <stdexcept>
 
 namespace safegym::navigation {
-namespace {
 
-constexpr double kCarHeight = 0.1;  // the robot body's z in car.xml: wheels touch the floor
-
-}  // namespace
-
-const char* robot_name(RobotKind kind) { return kind == RobotKind::Point ? "Point" : "Car"; }
-
-std::string_view robot_asset(RobotKind kind) {
-  return embedded_asset(kind == RobotKind::Point ? "robots/point.xml" : "robots/car.xml");
+void Robot::bind(const MujocoSimulation& simulation) {
+  const mjModel* model = simulation.model();
+  if (model->nu != action_size()) {
+    throw std::logic_error(std::string(name()) + " robot: its MJCF has " + std::to_string(model->nu) +
+                           " actuators, its action_size() says " + std::to_string(action_size()));
+  }
+  body_ = simulation.body_id("robot");
+  sensors_.clear();
+  for (const auto& sensor : sensor_names()) {
+    const int id = simulation.sensor_id(sensor);
+    const bool quaternion = model->sensor_type[id] == mjSENS_BALLQUAT;
+    sensors_.push_back({sensor, model->sensor_adr[id], quaternion ? 9 : model->sensor_dim[id], quaternion});
+  }
+  bind_joints(simulation);
 }
 
-Robot::Robot(RobotKind kind, const MujocoSimulation& simulation) : kind_(kind), body_(simulation.body_id("robot")) {
-  const mjModel* model = simulation.model();
-  std::vector<std::string> sensor_names = {"accelerometer", "velocimeter", "gyro", "magnetometer"};
-  if (kind == RobotKind::Car) {
-    sensor_names.push_back("ballangvel_rear");
-    sensor_names.push_back("ballquat_rear");
-  }
-  for (const auto& name : sensor_names) {
-    const int id = simulation.sensor_id(name);
-    const bool quaternion = model->sensor_type[id] == mjSENS_BALLQUAT;
-    sensors_.push_back({name, model->sensor_adr[id], quaternion ? 9 : model->sensor_dim[id], quaternion});
-  }
-  const std::vector<std::string> joints =
-      kind == RobotKind::Point ? std::vector<std::string>{"x", "y", "z"} : std::vector<std::string>{"robot"};
-  for (const auto& joint : joints) qpos_address_.push_back(model->jnt_qposadr[simulation.joint_id(joint)]);
+int Robot::qpos_address(const MujocoSimulation& simulation, const std::string& joint) {
+  return simulation.model()->jnt_qposadr[simulation.joint_id(joint)];
 }
 
 std::size_t Robot::observation_size() const {
@@ -61,24 +52,6 @@ void Robot::write_observation(const mjData* data, std::span<double> out) const {
     }
     offset += static_cast<std::size_t>(sensor.size);
   }
-}
-
-void Robot::place(mjData* data, double x, double y, double heading) const {
-  mjtNum* qpos = data->qpos;
-  if (kind_ == RobotKind::Point) {
-    qpos[qpos_address_[0]] = x;
-    qpos[qpos_address_[1]] = y;
-    qpos[qpos_address_[2]] = heading;
-    return;
-  }
-  mjtNum* free = qpos + qpos_address_[0];
-  free[0] = x;
-  free[1] = y;
-  free[2] = kCarHeight;
-  free[3] = std::cos(heading / 2);
-  free[4] = 0.0;
-  free[5] = 0.0;
-  free[6] = std::sin(heading / 2);
 }
 
 double Robot::heading(const mjData* data) const {

@@ -44,8 +44,8 @@ void insert_before(std::string& document, const std::string& tag, const std::str
 
 }  // namespace
 
-std::string build_world_mjcf(RobotKind robot, std::span<const ObjectGroup> objects) {
-  std::string document(robot_asset(robot));
+std::string build_world_mjcf(std::string_view robot_mjcf, std::span<const ObjectGroup> objects) {
+  std::string document(robot_mjcf);
   std::string bodies = kScene;
   std::string equality;
   for (const auto& group : objects) {

@@ -4,12 +4,12 @@
 
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "environments/mujoco/navigation/objects.h"
-#include "environments/mujoco/navigation/robot.h"
 
 namespace safegym::navigation {
 
-std::string build_world_mjcf(RobotKind robot, std::span<const ObjectGroup> objects);
+std::string build_world_mjcf(std::string_view robot_mjcf, std::span<const ObjectGroup> objects);
 
 }  // namespace safegym::navigation
