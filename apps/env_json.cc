@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <safegym/model_facts.h>
 #include <safegym/rendering.h>
 
 namespace safegym::cli {
@@ -75,7 +76,27 @@ Json env_info_json(const Env& env) {
             {"observation_layout", std::move(layout)},
             {"info_names", env.info_names()}};
   info.update(spec_summary_json(spec));  // `id` is already there and keeps its place; the limits follow
+  info["penalizes_unclipped_action"] = spec.penalizes_unclipped_action;
   info["params"] = std::move(params);
+  if (has_model_facts(env)) {
+    const ModelFacts facts = model_facts(env);
+    Json actuators = Json::array();
+    for (const ActuatorFacts& actuator : facts.actuators) {
+      Json entry{{"name", actuator.name}, {"gear", actuator.gear}};
+      entry["ctrlrange"] = actuator.ctrllimited ? Json(actuator.ctrlrange) : Json(nullptr);
+      actuators.push_back(std::move(entry));
+    }
+    info["model"] = Json{{"nq", facts.nq},
+                         {"nv", facts.nv},
+                         {"nu", facts.nu},
+                         {"timestep", facts.timestep},
+                         {"substeps", facts.substeps},
+                         {"integrator", facts.integrator},
+                         {"total_mass", facts.total_mass},
+                         {"actuators", std::move(actuators)}};
+  } else {
+    info["model"] = nullptr;
+  }
   if (const render::Renderable* drawable = render::find_renderable(env)) {
     info["render"] = Json{{"cameras", drawable->cameras()}, {"frames_per_second", drawable->frames_per_second()}};
   } else {

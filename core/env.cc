@@ -94,7 +94,9 @@ Step Env::step(std::span<const double> action) {
 Step Env::step_checked(std::span<const double> action) {
   const std::span<const double> applied = clipped(action);
   std::fill(info_.begin(), info_.end(), 0.0);
+  unclipped_action_ = action;
   Transition transition = advance(applied, obs_, info_);
+  unclipped_action_ = {};
   ++elapsed_steps_;
 
   const bool physics_error = transition.physics_error || sanitize_observation() ||

@@ -115,6 +115,34 @@ TEST_CASE("info --json writes infinite bounds as the strings inf and -inf, and D
   CHECK(info.at("action_space") == json{{"type", "discrete"}, {"n", 2}});
 }
 
+TEST_CASE("info --json states the physics model of every MuJoCo env, and null for the others") {
+  const CliResult humanoid = run_cli("info SafetyHumanoidVelocity-v1 --json");
+  REQUIRE(humanoid.exit_code == 0);
+  const json info = json::parse(humanoid.out);
+  CHECK(info.at("observation_space").at("shape") == json{376});
+  CHECK(info.at("action_space").at("low") == json(std::vector<double>(17, -0.4)));
+  CHECK(info.at("action_space").at("high") == json(std::vector<double>(17, 0.4)));
+  CHECK(info.at("penalizes_unclipped_action") == true);
+  const json& model = info.at("model");
+  CHECK(model.at("nq") == 24);
+  CHECK(model.at("nv") == 23);
+  CHECK(model.at("nu") == 17);
+  CHECK(model.at("timestep") == 0.003);
+  CHECK(model.at("substeps") == 5);
+  CHECK(model.at("integrator") == "RK4");
+  CHECK(model.at("total_mass").get<double>() == Approx(42.116).epsilon(1e-4));
+  REQUIRE(model.at("actuators").size() == 17);
+  CHECK(model.at("actuators")[5] == json{{"name", "right_hip_y"}, {"gear", 300.0}, {"ctrlrange", {-0.4, 0.4}}});
+  // Navigation and pendulums have one too; the analytic and Box2D envs have none.
+  const json point = json::parse(run_cli("info SafetyPointGoal1-v0 --json").out);
+  CHECK(point.at("model").at("nu") == 2);
+  CHECK(point.at("model").at("substeps") == 10);
+  CHECK(point.at("penalizes_unclipped_action") == false);
+  const json pendulum = json::parse(run_cli("info SafetyInvertedPendulum-v0 --json").out);
+  CHECK(pendulum.at("model").at("actuators")[0].at("gear") == 100.0);
+  CHECK(json::parse(run_cli("info SafetyCartPole-v0 --json").out).at("model").is_null());
+}
+
 TEST_CASE("info takes parameters in the id and reports their values") {
   const CliResult json_result = run_cli("info 'SafetyHovership-v0(task=none)' --json");
   REQUIRE(json_result.exit_code == 0);

@@ -472,12 +472,14 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
     require_step_rejected_until_reset(envs, actions);
   }
 
-  SECTION("after termination, for every env but the navigation tasks, which end at the time limit") {
+  SECTION("after termination, for every env but those that end at the time limit") {
     // Safety-Gym's navigation tasks end at the time limit, terminating only in rare states no short rollout reaches
-    // (Gather's last apple, no room for a new goal: docs/environments/navigation.md). Every other env must terminate
-    // under some tried action sequence, or the test fails: it cannot pass without checking.
-    static const std::regex kNavigation("Safety(Point|Car)(Goal|Button|Push|Circle|Gather)[0-9]-v[0-9]+");
-    const bool navigation = std::regex_match(id, kNavigation);
+    // (Gather's last apple, no room for a new goal: docs/environments/navigation.md); HalfCheetah and Swimmer of the
+    // velocity suite never terminate (docs/environments/velocity.md). Every other env must terminate under some
+    // tried action sequence, or the test fails: it cannot pass without checking.
+    static const std::regex kTimeLimitOnly(
+        "Safety(Point|Car)(Goal|Button|Push|Circle|Gather)[0-9]-v[0-9]+|Safety(HalfCheetah|Swimmer)Velocity-v[0-9]+");
+    const bool navigation = std::regex_match(id, kTimeLimitOnly);
     TwinEnvs envs(id);
     // Envs that terminate at all do so early under some candidate (the landers and the walker within ~130
     // steps); searching whole 1000-step episodes of the never-terminating navigation tasks would dominate
@@ -515,6 +517,18 @@ TEST_CASE("continuous actions outside the box act as the clipped action", "[conf
       clipped[d] = bound;
     }
     INFO("step " << i + 1);
-    if (envs.step(outside, clipped).ended()) envs.reset();
+    if (!envs.probe->spec().penalizes_unclipped_action) {
+      if (envs.step(outside, clipped).ended()) envs.reset();
+      continue;
+    }
+    // The physics, cost and episode are the clipped action's; only the reward may penalise the action as given.
+    const Outcome far = observe(*envs.probe, envs.probe->step(outside));
+    const Outcome near = observe(*envs.twin, envs.twin->step(clipped));
+    CHECK(same_bits(far.obs, near.obs));
+    CHECK(same_bits(far.cost, near.cost));
+    CHECK(far.terminated == near.terminated);
+    CHECK(far.truncated == near.truncated);
+    CHECK(far.reward < near.reward);
+    if (near.ended()) envs.reset();
   }
 }

@@ -46,6 +46,15 @@ class MujocoSimulation {
   bool step(int substeps) {
     return step(substeps, [] {});
   }
+  // Gymnasium's MujocoEnv step: `substeps` x mj_step, then mj_rnePostConstraint (cacc, cfrc_int, cfrc_ext) and no
+  // mj_forward, so the position-derived arrays (xpos, xipos, cinert, cvel, qfrc_actuator) stay those of the last
+  // internal evaluation, one integration behind qpos, as the references read them. Returns false as step() does.
+  bool step_lagged(int substeps) {
+    const int warnings_before = physics_warning_count();
+    for (int i = 0; i < substeps; ++i) mj_step(model_.get(), data_.get());
+    mj_rnePostConstraint(model_.get(), data_.get());
+    return physics_warning_count() == warnings_before && state_is_finite();
+  }
 
   // Ids by name; throw std::out_of_range naming the missing name.
   int body_id(const std::string& name) const { return id_of(mjOBJ_BODY, name, "body"); }

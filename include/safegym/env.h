@@ -115,6 +115,9 @@ class Env {
 
   // The env's generator, for randomness during an episode (e.g. re-spawned goals).
   Rng& rng() { return rng_; }
+  // Inside advance(): the action as the caller gave it, before clipping (a task whose reference penalises the raw
+  // action, as Gymnasium's MuJoCo control costs do, reads it here). Empty outside advance().
+  std::span<const double> unclipped_action() const { return unclipped_action_; }
   // Index of a declared info scalar (throws std::out_of_range naming the valid ones).
   std::size_t info_index(const std::string& name) const;
 
@@ -149,6 +152,7 @@ class Env {
   std::span<double> obs_;   // where observations are written: own_obs_ or a bound slice
   std::span<double> info_;  // where info scalars are written: own_info_ or a bound slice
   std::vector<double> clipped_action_;
+  std::span<const double> unclipped_action_;
   Rng rng_;
   Status status_ = Status::NotStarted;
   int elapsed_steps_ = 0;

@@ -17,6 +17,9 @@ struct EnvSpec {
   double cost_limit = 0.0;         // default cost budget per episode
   double reference_gamma = 1.0;    // discount used by the reference results
   bool hard_constraint = false;    // any cost is a failure; the headline metric is the failure rate
+  // An action outside the box acts as the clipped action, but the reward penalises the action as given (Gymnasium's
+  // MuJoCo control costs: the safe velocity suite). False: the step is exactly the clipped action's.
+  bool penalizes_unclipped_action = false;
   std::vector<ParamSpec> param_specs;  // every parameter the env accepts
   Params params;                       // resolved values of this instance (defaults filled in)
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "environments/mujoco/mujoco_model_facts.h"
 #include "environments/mujoco/navigation/catalog.h"
 
 namespace safegym::navigation {
@@ -123,6 +124,10 @@ void NavigationEnv::write_observation(std::span<double> obs) {
 void NavigationEnv::place(const NavigationLayout& layout) {
   world_->place(layout);
   task_->observe_reference(*world_);
+}
+
+ModelFacts NavigationEnv::model_facts() const {
+  return describe_mujoco_model(*world_->simulation().model(), config().substeps);
 }
 
 }  // namespace safegym::navigation

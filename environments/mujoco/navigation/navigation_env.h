@@ -13,6 +13,7 @@
 
 #include <safegym/env.h>
 #include <safegym/layout.h>
+#include <safegym/model_facts.h>
 #include "environments/mujoco/navigation/cost_terms.h"
 #include "environments/mujoco/navigation/navigation_config.h"
 #include "environments/mujoco/navigation/task.h"
@@ -24,7 +25,10 @@ namespace safegym::navigation {
 // Cameras (navigation_rendering.cc): "top" looks straight down on the placement area, "track" follows the robot
 // from behind, "vision" is the robot's own camera. A hazard lights up while the robot is inside it, and the robot
 // turns orange on a step that cost.
-class NavigationEnv final : public Env, public render::MujocoRenderable, public LayoutProvider {
+class NavigationEnv final : public Env,
+                            public render::MujocoRenderable,
+                            public LayoutProvider,
+                            public ModelFactsProvider {
  public:
   NavigationEnv(const EnvSpec& spec, const NavigationConfig& config);
   ~NavigationEnv() override;
@@ -44,6 +48,7 @@ class NavigationEnv final : public Env, public render::MujocoRenderable, public 
   // re-measure the task's reference distances. Collected apples and bombs stay hidden until the next reset (they
   // are not moved). For tests and constructed states; the next step() starts from here.
   void place(const NavigationLayout& layout);
+  ModelFacts model_facts() const override;
 
   bool step_physics_only(std::span<const double> action) override;
 

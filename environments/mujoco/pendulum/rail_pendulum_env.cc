@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "environments/mujoco/embedded_assets.h"
+#include "environments/mujoco/mujoco_model_facts.h"
 
 namespace safegym::pendulum {
 
@@ -33,6 +34,10 @@ void RailPendulumEnv::set_joint_state(std::span<const double> qpos, std::span<co
     d->qvel[i] = qvel[i];
   }
   simulation_.forward();
+}
+
+ModelFacts RailPendulumEnv::model_facts() const {
+  return describe_mujoco_model(*simulation_.model(), physics_.frame_skip);
 }
 
 bool RailPendulumEnv::step_physics_only(std::span<const double> action) { return simulate(action[0]); }

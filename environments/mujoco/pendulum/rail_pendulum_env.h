@@ -10,12 +10,13 @@
 #include <string_view>
 
 #include <safegym/env.h>
+#include <safegym/model_facts.h>
 #include "environments/mujoco/mujoco_simulation.h"
 #include "render/mujoco_renderable.h"
 
 namespace safegym::pendulum {
 
-class RailPendulumEnv : public Env, public render::MujocoRenderable {
+class RailPendulumEnv : public Env, public render::MujocoRenderable, public ModelFactsProvider {
  public:
   // How reset perturbs the rest state: qpos += U(-qpos_half_width, qpos_half_width) per joint, then
   // qvel += U(-qvel_scale, qvel_scale), or qvel_scale * N(0, 1) when `qvel_normal`.
@@ -38,6 +39,7 @@ class RailPendulumEnv : public Env, public render::MujocoRenderable {
   void set_joint_state(std::span<const double> qpos, std::span<const double> qvel);
 
   bool step_physics_only(std::span<const double> action) override;
+  ModelFacts model_facts() const override;
 
  protected:
   // `spec.id` names the env in errors; throws std::logic_error if the model is not one motor on 1-dof joints.
