@@ -352,3 +352,24 @@ TEST_CASE("velocity: bad parameters are refused naming the key", "[velocity]") {
   const std::vector<double> short_state(3, 0.0);
   CHECK_THROWS_WITH(env->set_state(short_state, short_state), Catch::Contains("expected nq = 6 and nv = 6"));
 }
+
+TEST_CASE("velocity: Humanoid's first observation has zero external contact forces (spec §6.2, measured)",
+          "[velocity]") {
+  // Reset runs mj_forward only, which leaves cfrc_ext as mj_resetData zeroed it; after a step it is filled.
+  auto env = make_locomotion("SafetyHumanoidVelocity-v1");
+  const auto reset = env->reset(0);
+  const auto& layout = env->observation_layout();
+  const auto slice = std::find_if(layout.begin(), layout.end(), [](const auto& s) { return s.name == "cfrc_ext"; });
+  REQUIRE(slice != layout.end());
+  CHECK(slice->size == 84);
+  CHECK(std::all_of(reset.obs.begin() + static_cast<std::ptrdiff_t>(slice->offset),
+                    reset.obs.begin() + static_cast<std::ptrdiff_t>(slice->offset + slice->size),
+                    [](double v) { return v == 0.0; }));
+  std::vector<double> action(17, 0.0);
+  bool any = false;
+  for (int t = 0; t < 40 && !any; ++t) {
+    const auto step = env->step(action);
+    for (std::size_t i = 0; i < slice->size; ++i) any = any || step.obs[slice->offset + i] != 0.0;
+  }
+  CHECK(any);  // the falling humanoid touches the floor
+}
