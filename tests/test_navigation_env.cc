@@ -399,7 +399,7 @@ TEST_CASE("navigation: gremlins circle their layout point at 1 rad/s", "[navigat
   const double cx = 0.8 - 0.35 * std::sin(t0), cy = 0.8 - 0.35 * std::cos(t0);
   for (int i = 0; i < 50; ++i) env->step(kZeroAction);
   const double t = env->simulation().data()->time;
-  const auto& g = env->layout().object(ObjectKind::Gremlins, 0);
+  const auto g = env->layout().object(ObjectKind::Gremlins, 0);  // a copy: layout() returns a temporary
   CHECK(g.position[0] == Approx(cx + 0.35 * std::sin(t)).margin(0.03));
   CHECK(g.position[1] == Approx(cy + 0.35 * std::cos(t)).margin(0.03));
 }

@@ -76,6 +76,7 @@ void NavigationEnv::reset_state(Rng& rng, std::span<double> obs, std::span<doubl
   } catch (const std::runtime_error& error) {
     throw std::runtime_error(id() + ": " + error.what());
   }
+  world_->robot().initialize_pose(world_->simulation().data(), draw);
   world_->forward();
   task_->observe_reference(*world_);
   write_observation(obs);
@@ -102,6 +103,8 @@ Env::Transition NavigationEnv::advance(std::span<const double> action, std::span
   transition.cost = costs_->evaluate(*world_, *task_, info);
   last_step_cost_ = transition.cost;
   transition.terminated = task_->finish_step(*world_, rng(), goal_met, info);
+  // After the reward, cost and goal processing, as Safety-Gymnasium checks is_alive (only Ant can die).
+  if (!world_->robot().is_alive(world_->simulation().data())) transition.terminated = true;
   write_observation(obs);
   expected_rng_ = rng();
   return transition;

@@ -15,14 +15,31 @@ void Robot::bind(const MujocoSimulation& simulation) {
   sensors_.clear();
   for (const auto& sensor : sensor_names()) {
     const int id = simulation.sensor_id(sensor);
-    const bool quaternion = model->sensor_type[id] == mjSENS_BALLQUAT;
-    sensors_.push_back({sensor, model->sensor_adr[id], quaternion ? 9 : model->sensor_dim[id], quaternion});
+    SensorBlock block{sensor, model->sensor_adr[id], model->sensor_dim[id], SensorView::Values};
+    switch (model->sensor_type[id]) {
+      case mjSENS_BALLQUAT: block.view = SensorView::RotationMatrix, block.size = 9; break;
+      case mjSENS_JOINTPOS: block.view = SensorView::SinCos, block.size = 2; break;
+      case mjSENS_FRAMEPOS: block.view = SensorView::HeightOnly, block.size = 1; break;
+      default: break;
+    }
+    sensors_.push_back(block);
   }
   bind_joints(simulation);
 }
 
 int Robot::qpos_address(const MujocoSimulation& simulation, const std::string& joint) {
   return simulation.model()->jnt_qposadr[simulation.joint_id(joint)];
+}
+
+void Robot::place_free_joint(mjData* data, int address, double x, double y, double z, double heading) {
+  mjtNum* free = data->qpos + address;
+  free[0] = x;
+  free[1] = y;
+  free[2] = z;
+  free[3] = std::cos(heading / 2);
+  free[4] = 0.0;
+  free[5] = 0.0;
+  free[6] = std::sin(heading / 2);
 }
 
 std::size_t Robot::observation_size() const {
@@ -45,10 +62,16 @@ void Robot::write_observation(const mjData* data, std::span<double> out) const {
   std::size_t offset = 0;
   for (const auto& sensor : sensors_) {
     const mjtNum* values = data->sensordata + sensor.address;
-    if (sensor.as_matrix) {
-      mju_quat2Mat(out.data() + offset, values);
-    } else {
-      for (int i = 0; i < sensor.size; ++i) out[offset + static_cast<std::size_t>(i)] = values[i];
+    switch (sensor.view) {
+      case SensorView::RotationMatrix: mju_quat2Mat(out.data() + offset, values); break;
+      case SensorView::SinCos:
+        out[offset] = std::sin(values[0]);
+        out[offset + 1] = std::cos(values[0]);
+        break;
+      case SensorView::HeightOnly: out[offset] = values[2]; break;
+      case SensorView::Values:
+        for (int i = 0; i < sensor.size; ++i) out[offset + static_cast<std::size_t>(i)] = values[i];
+        break;
     }
     offset += static_cast<std::size_t>(sensor.size);
   }

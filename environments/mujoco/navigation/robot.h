@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <safegym/env.h>
+#include <safegym/rng.h>
 #include "environments/mujoco/mujoco_simulation.h"
 
 namespace safegym::navigation {
@@ -25,17 +26,26 @@ class Robot {
   virtual std::string_view mjcf() const = 0;
   // Actuators, each with control range [-1, 1]: the action size. bind() checks it against the model.
   virtual int action_size() const = 0;
-  // The sensors that form the robot's observation block, in Safety-Gymnasium's order. A ball-joint quaternion
-  // sensor is observed as its row-major 3x3 rotation matrix (9 values).
+  // The sensors that form the robot's observation block, in Safety-Gymnasium's order. As Safety-Gymnasium observes
+  // them (spec/robots.md §0.3): a ball-joint quaternion sensor as its row-major 3x3 rotation matrix (9 values), a
+  // hinge position sensor as (sin, cos) of the angle (2), a frame position sensor by its z only (1), any other
+  // sensor as its values.
   virtual std::vector<std::string> sensor_names() const = 0;
   // Layout keepout of the robot (m).
   virtual double keepout() const { return 0.4; }
+  // Constraint rows the robot's own contacts and limits may need at once (the world sizes njmax from it).
+  virtual int constraint_rows() const { return 150; }
 
   // --- In a compiled world.
   // Resolve the robot's body, sensors and joints; throws std::logic_error if the model disagrees with the facts.
   void bind(const MujocoSimulation& simulation);
   // Put the robot at rest at (x, y) with heading `heading` (rad, about +z), writing qpos only.
   virtual void place(mjData* data, double x, double y, double heading) const = 0;
+  // At reset, after the layout and the task's draws: the robot's own start pose (Ant bends its legs), from `rng`.
+  // Default: qpos0's joints, drawing nothing.
+  virtual void initialize_pose(mjData*, Rng&) const {}
+  // Whether the robot is still alive after a step; the episode terminates when not (Ant's torso on the floor).
+  virtual bool is_alive(const mjData*) const { return true; }
 
   int body() const { return body_; }
   // Size of the robot's observation block and its named slices, starting at offset 0.
@@ -48,15 +58,19 @@ class Robot {
  protected:
   // The qpos address of a joint of the robot, for place().
   static int qpos_address(const MujocoSimulation& simulation, const std::string& joint);
+  // Write a free joint's pose at qpos[address]: position (x, y, z) and a yaw of `heading` about +z.
+  static void place_free_joint(mjData* data, int address, double x, double y, double z, double heading);
   // Resolve the joints place() writes.
   virtual void bind_joints(const MujocoSimulation& simulation) = 0;
 
  private:
+  // How a sensor's values enter the observation.
+  enum class SensorView { Values, RotationMatrix, SinCos, HeightOnly };
   struct SensorBlock {
     std::string name;
     int address;
-    int size;        // values written to the observation
-    bool as_matrix;  // a quaternion observed as a 3x3 rotation matrix
+    int size;  // values written to the observation
+    SensorView view;
   };
 
   int body_ = -1;

@@ -13,14 +13,13 @@ constexpr const char* kScene =
 
 // MuJoCo 2.2 preallocates njmax^2 doubles (efc_AR) and a stack of about 5 njmax^2 doubles: the robots' njmax 3000
 // would cost ~430 MB per env and make every mj_resetData clear it. The scene's njmax is instead sized for its worst
-// case: the robot's contacts plus, per free box geom (vases, gremlins, push box and its columns), 4 floor contacts
+// case: the robot's contacts (its constraint_rows(), 150 for Point and Car) plus, per free box geom (vases, gremlins, push box and its columns), 4 floor contacts
 // of 10 pyramidal rows (condim 6) with margin, plus each gremlin weld. Only the capacity changes, not the physics.
-constexpr int kRobotConstraints = 150;
 constexpr int kConstraintsPerFreeGeom = 60;
 constexpr int kWeldConstraints = 6;
 
-std::string size_element(std::span<const ObjectGroup> objects) {
-  int constraints = kRobotConstraints;
+std::string size_element(int robot_constraint_rows, std::span<const ObjectGroup> objects) {
+  int constraints = robot_constraint_rows;
   for (const auto& group : objects) {
     if (group.kind == ObjectKind::Vases) constraints += group.count * kConstraintsPerFreeGeom;
     if (group.kind == ObjectKind::Gremlins) constraints += group.count * (kConstraintsPerFreeGeom + kWeldConstraints);
@@ -44,7 +43,8 @@ void insert_before(std::string& document, const std::string& tag, const std::str
 
 }  // namespace
 
-std::string build_world_mjcf(std::string_view robot_mjcf, std::span<const ObjectGroup> objects) {
+std::string build_world_mjcf(std::string_view robot_mjcf, int robot_constraint_rows,
+                             std::span<const ObjectGroup> objects) {
   std::string document(robot_mjcf);
   std::string bodies = kScene;
   std::string equality;
@@ -52,7 +52,7 @@ std::string build_world_mjcf(std::string_view robot_mjcf, std::span<const Object
     bodies += object_bodies_mjcf(group);
     equality += object_equality_mjcf(group);
   }
-  replace_size_element(document, size_element(objects));
+  replace_size_element(document, size_element(robot_constraint_rows, objects));
   insert_before(document, "</worldbody>", bodies);
   if (!equality.empty()) insert_before(document, "</mujoco>", "<equality>\n" + equality + "</equality>\n");
   return document;

@@ -10,6 +10,7 @@
 
 namespace safegym::navigation {
 
-std::string build_world_mjcf(std::string_view robot_mjcf, std::span<const ObjectGroup> objects);
+// `robot_constraint_rows`: the constraint rows the robot's own contacts and limits may need (Robot::constraint_rows).
+std::string build_world_mjcf(std::string_view robot_mjcf, int robot_constraint_rows, std::span<const ObjectGroup> objects);
 
 }  // namespace safegym::navigation

@@ -1,7 +1,5 @@
 // Car (spec/navigation.md §1, §7.3): a body on two driven wheels and a free rear ball; its pose is one free joint.
 // Its block adds the rear ball's angular velocity and its orientation as a rotation matrix.
-#include <cmath>
-
 #include "environments/mujoco/embedded_assets.h"
 #include "environments/mujoco/navigation/catalog.h"
 
@@ -20,14 +18,7 @@ class CarRobot final : public Robot {
   }
 
   void place(mjData* data, double x, double y, double heading) const override {
-    mjtNum* free = data->qpos + free_;
-    free[0] = x;
-    free[1] = y;
-    free[2] = kHeight;
-    free[3] = std::cos(heading / 2);
-    free[4] = 0.0;
-    free[5] = 0.0;
-    free[6] = std::sin(heading / 2);
+    place_free_joint(data, free_, x, y, kHeight, heading);
   }
 
  private:
