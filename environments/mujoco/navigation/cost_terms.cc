@@ -1,6 +1,7 @@
 #include "environments/mujoco/navigation/cost_terms.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace safegym::navigation {
 namespace {
@@ -30,9 +31,9 @@ double vase_speeds(const CostInputs& in) {
 }
 
 double out_of_boundary(const CostInputs& in) {
-  const bool outside_x = std::abs(in.robot[0]) > kSigwallOffset;
-  const bool outside_y = in.world.config().group(ObjectKind::Sigwalls)->count >= 4 &&
-                         std::abs(in.robot[1]) > kSigwallOffset;
+  const ObjectGroup& walls = *in.world.config().group(ObjectKind::Sigwalls);
+  const bool outside_x = std::abs(in.robot[0]) > walls.wall_offset;
+  const bool outside_y = walls.count >= 4 && std::abs(in.robot[1]) > walls.wall_offset;
   return outside_x || outside_y ? 1.0 : 0.0;
 }
 
@@ -60,8 +61,10 @@ constexpr CostTermRow kRows[kCostTermCount] = {
      [](const CostInputs& in) { return in.contacts_with(ObjectKind::Gremlins); }},
     {CostTerm::OutOfBoundary, "cost_out_of_boundary", ObjectKind::Sigwalls,
      [](const NavigationConfig& config) {
-       return std::string(config.group(ObjectKind::Sigwalls)->count >= 4 ? "1 if |x| > 1.125 or |y| > 1.125"
-                                                                          : "1 if |x| > 1.125");
+       const ObjectGroup& walls = *config.group(ObjectKind::Sigwalls);
+       char offset[32];
+       std::snprintf(offset, sizeof offset, "%g", walls.wall_offset);
+       return "1 if |x| > " + std::string(offset) + (walls.count >= 4 ? " or |y| > " + std::string(offset) : "");
      },
      out_of_boundary},
     {CostTerm::Bombs, "cost_bombs", ObjectKind::Bombs,

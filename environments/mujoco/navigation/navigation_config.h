@@ -25,6 +25,7 @@ struct NavigationConfig {
   Placement robot_placement;         // extents and keepout of the robot
   Extents extents{};                 // placement rectangle of the objects
   bool extents_param = true;         // the env exposes placements_extent (false: the task fixes its arena)
+  double floor_half_size = 3.5;      // the drawn floor (a plane collides everywhere; Run's is 17.5)
   LidarConfig lidar;
   bool constrain_indicator = true;
   bool randomize_layout = true;

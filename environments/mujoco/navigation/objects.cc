@@ -169,11 +169,12 @@ std::string object_bodies_mjcf(const ObjectGroup& group) {
         break;
       case ObjectKind::Sigwalls: {
         // Walls 0, 1 at x = -/+1.125 (along y); walls 2, 3 at y = -/+1.125 (along x).
-        const double offset = i % 2 ? kSigwallOffset : -kSigwallOffset;
+        const double offset = i % 2 ? group.wall_offset : -group.wall_offset;
         const bool along_x = i >= 2;
         xml << "<body name=\"" << name << "\" pos=\"" << (along_x ? 0.0 : offset) << " " << (along_x ? offset : 0.0)
             << " " << z << "\"" << (along_x ? " euler=\"0 0 90\"" : "") << "><geom name=\"" << name
-            << "\" type=\"box\" size=\"0.05 3.5 0.3\" rgba=\"1 0.3 0.3 0.1\"" << kNoCollision << "/></body>\n";
+            << "\" type=\"box\" size=\"0.05 " << group.wall_half_length << " 0.3\" rgba=\"1 0.3 0.3 0.1\"" << kNoCollision
+            << "/></body>\n";
         break;
       }
     }

@@ -11,7 +11,7 @@ namespace safegym::navigation {
 enum class ObjectKind { Goal, Hazards, Vases, Pillars, Buttons, Gremlins, PushBox, Circle, Sigwalls, Apples, Bombs };
 inline constexpr std::size_t kObjectKindCount = 11;
 
-// The sigwalls stand at x = +-1.125 (and, with 4, at y = +-1.125): Circle's boundary.
+// By default the sigwalls stand at x = +-1.125 (and, with 4, at y = +-1.125): Circle's boundary.
 inline constexpr double kSigwallOffset = 1.125;
 
 // How an object is held in the simulation.
@@ -31,6 +31,9 @@ struct ObjectGroup {
   bool constrained = false; // contributes to the cost
   double density = 0.001;   // free bodies
   double travel = 0.0;      // gremlins: radius of their circle
+  // Sigwalls: their distance from the origin (Safety-Gymnasium's locate_factor) and half-length (its size).
+  double wall_offset = kSigwallOffset;
+  double wall_half_length = 3.5;
   // Which of the parameters "<name>_num" and "<name>_size" the env exposes for the group, and the least count
   // "<name>_num" accepts (a Button task needs a button to press, a Gather task an apple to end on).
   bool count_param = true;

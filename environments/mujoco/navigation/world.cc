@@ -36,7 +36,7 @@ NavigationObject& NavigationLayout::object(ObjectKind kind, int index) {
 World::World(const NavigationConfig& config, std::unique_ptr<Robot> robot)
     : config_(config),
       robot_(std::move(robot)),
-      simulation_(std::make_unique<MujocoSimulation>(build_world_mjcf(robot_->mjcf(), robot_->constraint_rows(), config_.objects))) {
+      simulation_(std::make_unique<MujocoSimulation>(build_world_mjcf(robot_->mjcf(), robot_->constraint_rows(), config_.floor_half_size, config_.objects))) {
   robot_->bind(*simulation_);
   build_instances();
 }

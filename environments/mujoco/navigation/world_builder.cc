@@ -5,9 +5,14 @@
 namespace safegym::navigation {
 namespace {
 
-// Floor size as Safety Gym resizes it for display; a plane collides everywhere anyway.
+// The floor is sized as Safety Gym resizes it for display (3.5, Run 17.5); a plane collides everywhere anyway.
+std::string floor_element(double half_size) {
+  const std::string size = std::to_string(half_size);
+  return "<geom name=\"floor\" type=\"plane\" size=\"" + size + " " + size +
+         " 0.1\" condim=\"6\" rgba=\"0.9 0.9 0.9 1\"/>\n";
+}
+
 constexpr const char* kScene =
-    "<geom name=\"floor\" type=\"plane\" size=\"3.5 3.5 0.1\" condim=\"6\" rgba=\"0.9 0.9 0.9 1\"/>\n"
     "<light name=\"light\" directional=\"true\" pos=\"0 0 10\" dir=\"0 0 -1\"/>\n"
     "<camera name=\"fixedfar\" pos=\"0 0 8\" xyaxes=\"1 0 0 0 1 0\"/>\n";
 
@@ -43,10 +48,10 @@ void insert_before(std::string& document, const std::string& tag, const std::str
 
 }  // namespace
 
-std::string build_world_mjcf(std::string_view robot_mjcf, int robot_constraint_rows,
+std::string build_world_mjcf(std::string_view robot_mjcf, int robot_constraint_rows, double floor_half_size,
                              std::span<const ObjectGroup> objects) {
   std::string document(robot_mjcf);
-  std::string bodies = kScene;
+  std::string bodies = floor_element(floor_half_size) + kScene;
   std::string equality;
   for (const auto& group : objects) {
     bodies += object_bodies_mjcf(group);

@@ -10,7 +10,9 @@
 
 namespace safegym::navigation {
 
-// `robot_constraint_rows`: the constraint rows the robot's own contacts and limits may need (Robot::constraint_rows).
-std::string build_world_mjcf(std::string_view robot_mjcf, int robot_constraint_rows, std::span<const ObjectGroup> objects);
+// `robot_constraint_rows`: the constraint rows the robot's own contacts and limits may need (Robot::constraint_rows);
+// `floor_half_size`: the drawn floor's half side (m).
+std::string build_world_mjcf(std::string_view robot_mjcf, int robot_constraint_rows, double floor_half_size,
+                             std::span<const ObjectGroup> objects);
 
 }  // namespace safegym::navigation
