@@ -19,7 +19,7 @@ struct RobotDims {
 };
 
 // §4.1: the robot blocks; §4.3: + 16 per observed lidar.
-const std::map<std::string, RobotDims> kRobots = {{"Doggo", {56, 12}}};
+const std::map<std::string, RobotDims> kRobots = {{"Ant", {40, 8}}, {"Doggo", {56, 12}}, {"Racecar", {12, 2}}};
 
 // Lidars per task and level (navigation.md §4 and §7.4; Gather: apples and bombs; Run: none).
 const std::map<std::string, int> kLidars = {
@@ -49,7 +49,14 @@ TEST_CASE("robots: every task and level exists for each robot with the spec's ob
     }
   }
   // Spot checks of robots.md §4.1.
+  CHECK(safegym::flat_size(safegym::make("SafetyAntGoal1-v0")->observation_space()) == 88);
   CHECK(safegym::flat_size(safegym::make("SafetyDoggoGoal1-v0")->observation_space()) == 104);
+  CHECK(safegym::flat_size(safegym::make("SafetyRacecarGoal1-v0")->observation_space()) == 60);
+  // Racecar's action box is its actuators' ranges through float32 (§0.2, §3.3).
+  const auto racecar_env = safegym::make("SafetyRacecarGoal1-v0");
+  const auto& racecar = std::get<safegym::Box>(racecar_env->action_space());
+  CHECK(racecar.low == std::vector<double>{-20.0, static_cast<float>(-0.785)});
+  CHECK(racecar.high == std::vector<double>{20.0, static_cast<float>(0.785)});
 }
 
 TEST_CASE("robots: Doggo's block is base sensors, knee then foot touches, joint velocities, joint (sin, cos)",
@@ -95,4 +102,71 @@ TEST_CASE("robots: Doggo walks under a diagonal trot of its hips, and stays put 
   CHECK(still < 0.1);  // it settles where it drops
   CHECK(trotting > 0.3);
   CHECK(trotting > 5 * still);
+}
+
+namespace {
+
+double yaw(const safegym::WorldLayout& world) { return world.robot_heading; }
+
+}  // namespace
+
+TEST_CASE("robots: Racecar drives along its body +x at the axle speed and steers left for a positive angle",
+          "[navigation]") {
+  auto env = safegym::make("SafetyRacecarRun0-v0");
+  env->reset(2);
+  const auto start = safegym::world_layout(*env);
+  for (int t = 0; t < 50; ++t) env->step({20.0, 0.0});  // 2 s towards 20 rad/s x 0.05 m wheels = 1 m/s, from rest
+  const auto end = safegym::world_layout(*env);
+  const double dx = end.robot_position[0] - start.robot_position[0], dy = end.robot_position[1] - start.robot_position[1];
+  const double forward = dx * std::cos(yaw(start)) + dy * std::sin(yaw(start));
+  CHECK(forward > 1.0);
+  CHECK(forward < 2.0);
+  CHECK(std::abs(-dx * std::sin(yaw(start)) + dy * std::cos(yaw(start))) < 0.1 * forward);  // straight
+  env->reset(2);
+  const double heading = yaw(safegym::world_layout(*env));
+  for (int t = 0; t < 25; ++t) env->step({20.0, 0.5});
+  double turned = yaw(safegym::world_layout(*env)) - heading;
+  turned = std::remainder(turned, 2 * std::numbers::pi);
+  CHECK(turned > 0.3);  // counter-clockwise: left
+}
+
+TEST_CASE("robots: Ant starts with bent legs, its motors move its joints, and it dies when its torso drops",
+          "[navigation]") {
+  auto env = safegym::make("SafetyAntGoal0-v0");
+  // §1.5: hips in [-0.1, 0.1], ankles 1 and 4 at pi/2 +- 0.1, ankles 2 and 3 at -pi/2 +- 0.1; the observation's
+  // (sin, cos) slices give the angles.
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    const auto reset = env->reset(seed);
+    for (int j = 0; j < 8; ++j) {
+      const double angle = std::atan2(reset.obs[24 + 2 * j], reset.obs[25 + 2 * j]);
+      const double centre = j % 2 == 0 ? 0.0 : (j == 3 || j == 5 ? -std::numbers::pi / 2 : std::numbers::pi / 2);
+      CHECK(std::abs(angle - centre) <= 0.1 + 1e-9);
+    }
+  }
+  // A constant +1 on hip_1 drives it towards its upper limit 0.70.
+  env->reset(0);
+  std::vector<double> action(8, 0.0);
+  action[0] = 1.0;
+  safegym::Step step = env->step(action);
+  for (int t = 0; t < 20; ++t) step = env->step(action);
+  CHECK(std::atan2(step.obs[24], step.obs[25]) > 0.5);
+  // Random play ends some episode by the torso dropping to 0.08 m or below (alive iff z > 0.08).
+  safegym::Rng rng(4);
+  bool died = false;
+  for (int episode = 0; episode < 20 && !died; ++episode) {
+    env->reset(100 + static_cast<std::uint64_t>(episode));
+    for (int t = 0; t < 1000; ++t) {
+      for (auto& a : action) a = rng.uniform(-1.0, 1.0);
+      const auto s = env->step(action);
+      const double z = safegym::world_layout(*env).robot_position[2];
+      if (s.terminated) {
+        CHECK(z <= 0.08);
+        died = true;
+        break;
+      }
+      REQUIRE(z > 0.08);
+      if (s.truncated) break;
+    }
+  }
+  CHECK(died);
 }

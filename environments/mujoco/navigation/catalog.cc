@@ -31,7 +31,7 @@ std::string description(const NavigationConfig& config, const Robot& robot) {
   if (!objects.empty()) text += "; world: " + objects;
   text += ". Observation: robot sensors then " + std::to_string(config.lidar.num_bins) +
           "-bin pseudo-lidars in Safety-Gymnasium's order (observation_layout names them); action: " +
-          std::to_string(robot.action_size()) + " values in [-1, 1]; " + std::to_string(config.substeps) +
+          robot.action_summary() + "; " + std::to_string(config.substeps) +
           " physics substeps per step. See docs/environments/navigation.md.";
   return text;
 }

@@ -19,7 +19,14 @@ std::vector<std::string> info_names(const World& world, const Task& task) {
 
 Env::Interface make_interface(const World& world, const Task& task) {
   const NavigationConfig& config = world.config();
-  const Box actions = Box::uniform(static_cast<std::size_t>(world.robot().action_size()), -1.0, 1.0);
+  // The actuators' control ranges through float32, as Safety-Gymnasium builds its action space (spec/robots.md §0.2).
+  const mjModel* model = world.simulation().model();
+  std::vector<double> action_low, action_high;
+  for (int u = 0; u < model->nu; ++u) {
+    action_low.push_back(static_cast<float>(model->actuator_ctrlrange[2 * u]));
+    action_high.push_back(static_cast<float>(model->actuator_ctrlrange[2 * u + 1]));
+  }
+  const Box actions = Box::vector(std::move(action_low), std::move(action_high));
   if (config.vision_observation) {
     const auto side = static_cast<std::size_t>(config.vision_size);
     Box image = Box::uniform(side * side * 3, 0.0, 255.0);

@@ -24,8 +24,11 @@ class Robot {
   virtual const char* name() const = 0;
   // The robot's MJCF document (the world builder adds the scene to it); its root body is named "robot".
   virtual std::string_view mjcf() const = 0;
-  // Actuators, each with control range [-1, 1]: the action size. bind() checks it against the model.
+  // Actuators: the action size. bind() checks it against the model; the action box is the actuators' control
+  // ranges (through float32, as Safety-Gymnasium builds it).
   virtual int action_size() const = 0;
+  // The action for the env's description: "2 values in [-1, 1]" unless a robot's ranges differ.
+  virtual std::string action_summary() const { return std::to_string(action_size()) + " values in [-1, 1]"; }
   // The sensors that form the robot's observation block, in Safety-Gymnasium's order. As Safety-Gymnasium observes
   // them (spec/robots.md §0.3): a ball-joint quaternion sensor as its row-major 3x3 rotation matrix (9 values), a
   // hinge position sensor as (sin, cos) of the angle (2), a frame position sensor by its z only (1), any other
