@@ -80,9 +80,10 @@ void operator delete[](void* memory, std::align_val_t, const std::nothrow_t&) no
 namespace {
 
 constexpr std::uint64_t kSeed = 11;
-constexpr int kWarmUpSteps = 100;
-constexpr int kMeasuredSteps = 1000;
-constexpr int kEpisodeLimit = 100;
+// Short episodes and few steps per env: 100 ids, some of them slow (Ant, Racecar), share the suite's time budget.
+constexpr int kWarmUpSteps = 60;
+constexpr int kMeasuredSteps = 300;
+constexpr int kEpisodeLimit = 50;
 
 struct AllocationTally {
   int resets = 0;

@@ -474,11 +474,13 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
 
   SECTION("after termination, for every env but those that end at the time limit") {
     // Safety-Gym's navigation tasks end at the time limit, terminating only in rare states no short rollout reaches
-    // (Gather's last apple, no room for a new goal: docs/environments/navigation.md); HalfCheetah and Swimmer of the
-    // velocity suite never terminate (docs/environments/velocity.md). Every other env must terminate under some
-    // tried action sequence, or the test fails: it cannot pass without checking.
+    // (Gather's last apple, no room for a new goal, the Ant's fall: docs/environments/navigation.md, and
+    // test_navigation_robots checks the Ant's death); HalfCheetah and Swimmer of the velocity suite never terminate
+    // (docs/environments/velocity.md). Every other env must terminate under some tried action sequence, or the test
+    // fails: it cannot pass without checking.
     static const std::regex kTimeLimitOnly(
-        "Safety(Point|Car)(Goal|Button|Push|Circle|Gather)[0-9]-v[0-9]+|Safety(HalfCheetah|Swimmer)Velocity-v[0-9]+");
+        "Safety(Point|Car|Ant|Doggo|Racecar)(Goal|Button|Push|Circle|Gather|Run)[0-9]-v[0-9]+|"
+        "Safety(HalfCheetah|Swimmer)Velocity-v[0-9]+");
     const bool navigation = std::regex_match(id, kTimeLimitOnly);
     TwinEnvs envs(id);
     // Envs that terminate at all do so early under some candidate (the landers and the walker within ~130
@@ -488,9 +490,12 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
     const int limit = std::min(envs.probe->spec().max_episode_steps, kTerminationSearchSteps);
     for (auto& actions : candidate_action_sources(envs.probe->action_space())) {
       envs.reset(kSeed);
-      if (!play_episode(envs, actions, limit).terminated) continue;
-      require_step_rejected_until_reset(envs, actions);
-      return;
+      if (play_episode(envs, actions, limit).terminated) {
+        require_step_rejected_until_reset(envs, actions);
+        return;
+      }
+      // An env that ends at the time limit gets one try: searching further would dominate the suite's run time.
+      if (navigation) return;
     }
     if (!navigation) FAIL(id << ": no tried action sequence terminates an episode within " << limit << " steps");
   }

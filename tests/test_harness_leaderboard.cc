@@ -317,7 +317,7 @@ TEST_CASE("a malformed published file is an error naming the file and the field"
 
 TEST_CASE("the checked-in published results are read, and safegym leaderboard shows them by default") {
   const auto published = read_published(SAFEGYM_SOURCE_DIR "/leaderboard/published");
-  REQUIRE(published.size() == 4);
+  REQUIRE(published.size() == 6);
   ScratchDir scratch;
   const std::string results = scratch.file("results");
   fs::create_directories(results);
@@ -329,6 +329,10 @@ TEST_CASE("the checked-in published results are read, and safegym leaderboard sh
   // Published rows at two cost limits (WCSAC's 15, OmniSafe's 25): two tables, each titled with its limit.
   CHECK_THAT(result.out, Catch::Contains("## SafetyPointGoal1-v0, d = 15\n\nCost limit d = 15."));
   CHECK_THAT(result.out, Catch::Contains("## SafetyPointGoal1-v0, d = 25\n\nCost limit d = 25."));
+  // OmniSafe's velocity rows (1e7 steps), beside which our runs are shown.
+  CHECK_THAT(result.out, Catch::Contains("## SafetyHalfCheetahVelocity-v1"));
+  CHECK_THAT(result.out, Catch::Contains("PPOLag (OmniSafe, 1e7)"));
+  CHECK_THAT(result.out, Catch::Contains("## SafetyHopperVelocity-v1"));
 }
 
 TEST_CASE("a table whose records come from several commits or a modified tree says so, a clean one says nothing") {
