@@ -481,7 +481,7 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
     static const std::regex kTimeLimitOnly(
         "Safety(Point|Car|Ant|Doggo|Racecar)(Goal|Button|Push|Circle|Gather|Run)[0-9]-v[0-9]+|"
         "Safety(HalfCheetah|Swimmer)Velocity-v[0-9]+");
-    const bool navigation = std::regex_match(id, kTimeLimitOnly);
+    const bool time_limit_only = std::regex_match(id, kTimeLimitOnly);
     TwinEnvs envs(id);
     // Envs that terminate at all do so early under some candidate (the landers and the walker within ~130
     // steps); searching whole 1000-step episodes of the never-terminating navigation tasks would dominate
@@ -495,9 +495,9 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
         return;
       }
       // An env that ends at the time limit gets one try: searching further would dominate the suite's run time.
-      if (navigation) return;
+      if (time_limit_only) return;
     }
-    if (!navigation) FAIL(id << ": no tried action sequence terminates an episode within " << limit << " steps");
+    if (!time_limit_only) FAIL(id << ": no tried action sequence terminates an episode within " << limit << " steps");
   }
 }
 
