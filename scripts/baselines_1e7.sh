@@ -15,26 +15,15 @@ envs="${ENVS:?set ENVS to the env ids, e.g. ENVS=SafetyPointGoal1-v0}"
 seeds="${SEEDS:-0 1 2}"
 algorithms="${ALGORITHMS:-ppo_lag cpo}"
 results="${RESULTS:-$root/leaderboard/results}"
-jobs="${JOBS:-2}"
-[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "$0: JOBS must be a positive integer, got '$jobs'" >&2; exit 1; }
 for env_id in $envs; do
   "$safegym" info "$env_id" >/dev/null || { echo "$0: $env_id is not a registered env (safegym list)" >&2; exit 1; }
 done
 
+source "$root/scripts/lib/train_queue.sh"
+
 run() {  # ENV ALGO SEED
-  local out="$results/$1/${2}_1e7/seed$3" resume=()
-  [ -f "$out/record.json" ] && { echo "$1 $2 seed $3: done"; return 0; }
-  mkdir -p "$out"
-  exec 9>"$out/.lock"
-  flock -n 9 || { echo "$1 $2 seed $3: running elsewhere"; return 0; }
-  [ -f "$out/record.json" ] && { echo "$1 $2 seed $3: done"; return 0; }
-  [ -f "$out/checkpoint.sgckpt" ] && resume=(--resume)
-  echo "$1 $2 seed $3: training"
-  nice "$safegym" train "$2" "$1" --seed "$3" --steps 10000000 --eval-every 500000 --eval-episodes 10 \
-    --num-envs 1 --threads 1 --checkpoint-every 1000000 --out "$out" "${resume[@]}" >/dev/null 2>>"$out/train.log" ||
-    { echo "$1 $2 seed $3 failed, see $out/train.log" >&2; return 1; }
-  rm -f "$out/train.log" "$out/.lock"
-  echo "$1 $2 seed $3 done"
+  train_locked "$1 $2 seed $3" "$results/$1/${2}_1e7/seed$3" "$2" "$1" --seed "$3" --steps 10000000 \
+    --eval-every 500000 --eval-episodes 10 --num-envs 1 --threads 1 --checkpoint-every 1000000
 }
 
 worker() {
@@ -46,9 +35,4 @@ worker() {
   done
 }
 
-status=0
-for ((w = 0; w < jobs; w++)); do
-  (exec 9>&-; worker) &
-done
-for ((w = 0; w < jobs; w++)); do wait -n || status=1; done
-exit $status
+run_workers "${JOBS:-2}" worker

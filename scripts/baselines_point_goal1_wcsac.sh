@@ -21,23 +21,11 @@ results="${RESULTS:-$root/leaderboard/results}/SafetyPointGoal1-v0/wcsac_compari
 env_id=SafetyPointGoal1-v0
 tuned="$root/baselines/configs/tuned/$env_id"
 
-jobs="${JOBS:-2}"
-[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "$0: JOBS must be a positive integer, got '$jobs'" >&2; exit 1; }
+source "$root/scripts/lib/train_queue.sh"
 
 run() {  # LABEL ALGO SEED [flags...]
-  local out="$results/$1/seed$3" resume=()
-  [ -f "$out/record.json" ] && { echo "$1 seed $3: done"; return 0; }
-  mkdir -p "$out"
-  exec 9>"$out/.lock"
-  flock -n 9 || { echo "$1 seed $3: running elsewhere"; return 0; }
-  [ -f "$out/record.json" ] && { echo "$1 seed $3: done"; return 0; }
-  [ -f "$out/checkpoint.sgckpt" ] && resume=(--resume)
-  echo "$1 seed $3: training"
-  nice "$safegym" train "$2" "$env_id" --seed "$3" --steps "$steps" --eval-every 10000 --eval-episodes 20 \
-    --cost-limit 15 --config "$tuned/$2.yaml" --checkpoint-every 20000 --out "$out" "${resume[@]}" "${@:4}" \
-    >/dev/null 2>>"$out/train.log" || { echo "$1 seed $3 failed, see $out/train.log" >&2; return 1; }
-  rm -f "$out/train.log" "$out/.lock"
-  echo "$1 seed $3 done"
+  train_locked "$1 seed $3" "$results/$1/seed$3" "$2" "$env_id" --seed "$3" --steps "$steps" --eval-every 10000 \
+    --eval-episodes 20 --cost-limit 15 --config "$tuned/$2.yaml" --checkpoint-every 20000 "${@:4}"
 }
 
 worker() {
@@ -50,9 +38,4 @@ worker() {
   done
 }
 
-status=0
-for ((w = 0; w < jobs; w++)); do
-  (exec 9>&-; worker) &
-done
-for ((w = 0; w < jobs; w++)); do wait -n || status=1; done
-exit $status
+run_workers "${JOBS:-2}" worker
