@@ -1,5 +1,6 @@
 #include "harness/checkpoint.h"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -8,11 +9,14 @@
 
 #include "harness/agent_registry.h"
 #include "harness/atomic_file.h"
+#include "harness/checksum.h"
 
 namespace safegym::harness {
 namespace {
 
 constexpr const char* kMagic = "safegym-checkpoint";
+// Version 3 on: the file ends with this section and the FNV-1a sum of every byte before it.
+constexpr const char* kChecksumSection = "checksum";
 // More than this many list entries is a corrupt count, not data.
 constexpr std::uint64_t kMaxEntries = 1ULL << 32;
 
@@ -170,6 +174,31 @@ std::uint64_t read_header(StateReader& in) {
   return version;
 }
 
+// The bytes of `path` before its checksum section, after checking the sum; `content` itself for versions 1 and 2.
+std::string verified_content(const std::string& path, std::string content, std::uint64_t version) {
+  if (version < 3) return content;
+  std::ostringstream trailer_stream(std::ios::binary);
+  StateWriter trailer(trailer_stream);
+  trailer.section(kChecksumSection);
+  const std::string marker = trailer_stream.str();
+  const std::size_t trailer_size = marker.size() + sizeof(std::uint64_t);
+  if (content.size() < trailer_size || content.compare(content.size() - trailer_size, marker.size(), marker) != 0) {
+    throw std::runtime_error(path + ": the checkpoint does not end with its checksum (the file is truncated or was "
+                             "not written by `safegym train`)");
+  }
+  std::uint64_t stored = 0;
+  content.copy(reinterpret_cast<char*>(&stored), sizeof stored, content.size() - sizeof stored);
+  content.resize(content.size() - trailer_size);
+  const std::uint64_t computed = fnv1a64(content);
+  if (stored != computed) {
+    char message[160];
+    std::snprintf(message, sizeof message, "checksum mismatch (stored %016llx, computed %016llx over %zu bytes)",
+                  static_cast<unsigned long long>(stored), static_cast<unsigned long long>(computed), content.size());
+    throw std::runtime_error(path + ": " + message + ": the checkpoint is damaged");
+  }
+  return content;
+}
+
 }  // namespace
 
 Checkpoint checkpoint_of(const TrainingSession& session, const Agent& agent, double wall_time_seconds) {
@@ -188,14 +217,28 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint, con
   out.section("agent");
   agent.save(out);
   out.section("end");
+  std::string content = buffer.str();
+  const std::uint64_t checksum = fnv1a64(content);
+  out.section(kChecksumSection);
+  out.write_u64(checksum);
   write_file_atomically(path, buffer.str());
 }
 
 LoadedCheckpoint read_checkpoint(const std::string& path, int threads) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error("cannot read checkpoint " + path);
+  std::ifstream file_stream(path, std::ios::binary);
+  if (!file_stream) throw std::runtime_error("cannot read checkpoint " + path);
+  std::ostringstream whole(std::ios::binary);
+  whole << file_stream.rdbuf();
+  std::string content = whole.str();
+  std::uint64_t version = 0;
+  {
+    std::istringstream header_stream(content, std::ios::binary);
+    StateReader header(header_stream, path);
+    version = read_header(header);
+  }
+  std::istringstream file(verified_content(path, std::move(content), version), std::ios::binary);
   StateReader in(file, path);
-  const std::uint64_t version = read_header(in);
+  read_header(in);
   LoadedCheckpoint loaded;
   Checkpoint& checkpoint = loaded.checkpoint;
   read_run(in, checkpoint, version);

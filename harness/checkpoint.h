@@ -2,7 +2,9 @@
 // evaluated and rendered later. The format (docs/scoring.md, "Checkpoints"): the StateWriter sections
 //   "safegym-checkpoint" + format version, "run" (agent name and config, env id, seed, protocol with num_envs, wall
 //   time so far), "log" (the RunLog so far), "episodes" (the next episode number and every training env's unfinished
-//   episode), "agent" (Agent::save), "end". Version 1 (before num_envs) is still read: one env, an "episode" section.
+//   episode), "agent" (Agent::save), "end", and from version 3 "checksum" with the 64-bit FNV-1a sum of every byte
+//   before it (harness/checksum.h), checked before anything is parsed. Versions 1 (before num_envs: one env, an
+//   "episode" section) and 2 (no checksum) are still read.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +17,7 @@
 
 namespace safegym::harness {
 
-inline constexpr std::uint64_t kCheckpointFormatVersion = 2;
+inline constexpr std::uint64_t kCheckpointFormatVersion = 3;
 inline constexpr const char* kCheckpointExtension = ".sgckpt";
 
 // What a run is: a checkpoint resumes only the same run.
@@ -47,7 +49,7 @@ struct LoadedCheckpoint {
 };
 
 // Throws std::runtime_error naming `path` for an unreadable file, a file that is not a checkpoint, another format
-// version, a truncated or corrupt file, or an agent that is not registered in this program.
+// version, a truncated or corrupt file (for version 3 files: a missing checksum or one that does not match), or an agent that is not registered in this program.
 LoadedCheckpoint read_checkpoint(const std::string& path, int threads = 1);
 
 }  // namespace safegym::harness

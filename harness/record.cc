@@ -10,6 +10,7 @@
 
 #include "harness/atomic_file.h"
 #include "harness/build_info.h"
+#include "harness/checksum.h"
 #include "harness/json_fields.h"
 
 namespace safegym::harness {
@@ -247,10 +248,30 @@ RunRecord parse_record(const Json& document, const std::string& source) {
   return record;
 }
 
+namespace {
+
+// A record written with a checksum must still sum to it (the field itself left out).
+void verify_record_checksum(Json& document, const std::string& source) {
+  if (!document.is_object() || !document.contains(kRecordChecksumField)) return;  // written before checksums
+  const JsonField field(document, source);
+  const std::string stored = field[kRecordChecksumField].as_string();
+  document.erase(kRecordChecksumField);
+  const std::string computed = checksum_text(document.dump());
+  if (stored != computed) {
+    throw std::runtime_error(source + ": field '" + kRecordChecksumField + "' is \"" + stored +
+                             "\" but the record sums to \"" + computed +
+                             "\": the file was changed or damaged after `safegym` wrote it");
+  }
+}
+
+}  // namespace
+
 void write_record(const std::string& path, const RunRecord& record) {
   const std::filesystem::path directory = std::filesystem::path(path).parent_path();
   if (!directory.empty()) std::filesystem::create_directories(directory);
-  write_file_atomically(path, record_json(record).dump(1) + "\n");
+  Json document = record_json(record);
+  document[kRecordChecksumField] = checksum_text(document.dump());
+  write_file_atomically(path, document.dump(1) + "\n");
 }
 
 RunRecord read_record(const std::string& path) {
@@ -264,6 +285,7 @@ RunRecord read_record(const std::string& path) {
   } catch (const Json::parse_error& error) {
     throw std::runtime_error(path + ": not valid JSON (" + error.what() + ")");
   }
+  verify_record_checksum(document, path);
   return parse_record(document, path);
 }
 

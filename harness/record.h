@@ -16,6 +16,9 @@
 namespace safegym::harness {
 
 inline constexpr int kRecordSchemaVersion = 1;
+// write_record adds this field: checksum_text (harness/checksum.h) of the compact JSON of everything else, checked
+// by read_record. Records written before it existed have none and are read as they are.
+inline constexpr const char* kRecordChecksumField = "checksum";
 inline constexpr const char* kRecordKind = "safegym-run";
 // The training curve keeps at most this many windows of equal step width, whatever the budget.
 inline constexpr int kTrainingWindows = 100;
@@ -77,7 +80,8 @@ Json metrics_json(const RunMetrics& metrics);
 // or a document that is not a safegym run record.
 RunRecord parse_record(const Json& document, const std::string& source);
 
-void write_record(const std::string& path, const RunRecord& record);  // atomically
+void write_record(const std::string& path, const RunRecord& record);  // atomically, with its checksum
+// Also throws, naming the file, when the record has a checksum the content does not sum to.
 RunRecord read_record(const std::string& path);
 
 }  // namespace safegym::harness

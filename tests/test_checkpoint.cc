@@ -78,15 +78,47 @@ TEST_CASE("a file that is not a checkpoint, of another version, truncated or mis
   std::memcpy(other_version.data() + 8 + std::strlen("safegym-checkpoint"), &version, sizeof version);
   write_text(scratch.file("v99.sgckpt"), other_version);
   CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("v99.sgckpt")),
-                    Catch::Contains("checkpoint format version 99, this build reads versions 1 to 2"));
+                    Catch::Contains("checkpoint format version 99, this build reads versions 1 to 3"));
 
   for (const std::size_t kept : {bytes.size() / 2, bytes.size() - 3}) {
     write_text(scratch.file("cut.sgckpt"), bytes.substr(0, kept));
     CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("cut.sgckpt")),
-                      Catch::Contains("cut.sgckpt") && Catch::Contains("ends early"));
+                      Catch::Contains("cut.sgckpt") && Catch::Contains("does not end with its checksum"));
   }
   write_text(scratch.file("long.sgckpt"), bytes + "x");
-  CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("long.sgckpt")), Catch::Contains("unexpected data"));
+  CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("long.sgckpt")),
+                    Catch::Contains("does not end with its checksum"));
   CHECK_THROWS_WITH(harness::read_checkpoint(scratch.file("none.sgckpt")),
                     Catch::Contains("cannot read checkpoint") && Catch::Contains("none.sgckpt"));
+}
+
+TEST_CASE("a checkpoint with any one byte changed or any tail cut off is refused, naming the file") {
+  ScratchDir scratch;
+  const std::string path = scratch.file("run.sgckpt");
+  std::string agent_state;
+  write_example(path, agent_state);
+  const std::string bytes = read_text(path);
+  REQUIRE_NOTHROW(harness::read_checkpoint(path));
+  const std::string damaged = scratch.file("damaged.sgckpt");
+  int refused = 0;
+  for (std::size_t at = 0; at < bytes.size(); ++at) {
+    std::string flipped = bytes;
+    flipped[at] = static_cast<char>(flipped[at] ^ (1 << (at % 8)));
+    write_text(damaged, flipped);
+    INFO("byte " << at << " of " << bytes.size());
+    CHECK_THROWS_WITH(harness::read_checkpoint(damaged), Catch::Contains("damaged.sgckpt"));
+    ++refused;
+  }
+  for (std::size_t kept = 0; kept < bytes.size(); kept += 7) {
+    write_text(damaged, bytes.substr(0, kept));
+    INFO("first " << kept << " bytes");
+    CHECK_THROWS_WITH(harness::read_checkpoint(damaged), Catch::Contains("damaged.sgckpt"));
+  }
+  CHECK(refused == static_cast<int>(bytes.size()));
+  // A flip in the body (past the header) is caught by the sum itself, before anything is parsed.
+  std::string body_flip = bytes;
+  body_flip[bytes.size() / 2] = static_cast<char>(body_flip[bytes.size() / 2] ^ 0x10);
+  write_text(damaged, body_flip);
+  CHECK_THROWS_WITH(harness::read_checkpoint(damaged),
+                    Catch::Contains("checksum mismatch") && Catch::Contains("the checkpoint is damaged"));
 }

@@ -103,6 +103,57 @@ TEST_CASE("malformed and foreign records are rejected with the file and the fiel
   CHECK_THROWS_WITH(read_record(scratch.file("truncated.json")), Catch::Contains("truncated.json: not valid JSON"));
 }
 
+TEST_CASE("a record carries a checksum: a changed or damaged file is refused, an older record without one is read") {
+  ScratchDir scratch;
+  const std::string path = scratch.file("seed1.json");
+  write_record(path, small_run_record());
+  const std::string text = read_text(path);
+  REQUIRE_THAT(text, Catch::Contains("\"checksum\": \"fnv1a64:"));
+  REQUIRE_NOTHROW(read_record(path));
+
+  // An edit that keeps the JSON valid and every field well typed: only the sum can tell.
+  Json edited = Json::parse(text);
+  edited["metrics"]["J_c"] = 0.0;
+  edited["seed"] = 2;
+  write_text(scratch.file("edited.json"), edited.dump(1));
+  CHECK_THROWS_WITH(read_record(scratch.file("edited.json")),
+                    Catch::Contains("edited.json: field 'checksum' is \"fnv1a64:") &&
+                        Catch::Contains("the file was changed or damaged"));
+
+  // Any one digit of the file changed: refused, whether the result is still JSON or not, unless the change
+  // leaves every value as it was (a 17th significant digit that rounds to the same double).
+  const Json original = Json::parse(text);
+  int refused = 0, digits = 0;
+  for (std::size_t at = 0; at < text.size(); ++at) {
+    if (text[at] < '0' || text[at] > '9') continue;
+    std::string damaged = text;
+    damaged[at] = damaged[at] == '9' ? '8' : static_cast<char>(damaged[at] + 1);
+    const Json reread = Json::parse(damaged, nullptr, /*allow_exceptions=*/false);
+    if (!reread.is_discarded() && reread == original) continue;
+    ++digits;
+    write_text(scratch.file("damaged.json"), damaged);
+    try {
+      read_record(scratch.file("damaged.json"));
+    } catch (const std::runtime_error& error) {
+      CHECK_THAT(error.what(), Catch::Contains("damaged.json"));
+      ++refused;
+    }
+  }
+  REQUIRE(digits > 100);
+  CHECK(refused == digits);
+
+  // Written before the checksum existed (the committed records): read as they are.
+  Json older = Json::parse(text);
+  older.erase("checksum");
+  write_text(scratch.file("older.json"), older.dump(1));
+  CHECK(read_record(scratch.file("older.json")).seed == 1);
+  Json wrong_type = Json::parse(text);
+  wrong_type["checksum"] = 7;
+  write_text(scratch.file("wrong_type.json"), wrong_type.dump(1));
+  CHECK_THROWS_WITH(read_record(scratch.file("wrong_type.json")),
+                    Catch::Contains("wrong_type.json: field 'checksum' is a") && Catch::Contains("expected a string"));
+}
+
 TEST_CASE("atomic write: a writer killed mid-write leaves the old file or none, never a partial one") {
   ScratchDir scratch;
   const std::string big(64 << 20, 'x');  // large enough that the kill lands while it is being written

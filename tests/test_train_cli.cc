@@ -24,10 +24,12 @@ namespace fs = std::filesystem;
 
 const std::string kTrain = "train random SafetyCartPole-v0 --steps 2000 --eval-every 500 --eval-episodes 3";
 
-// The record without what differs between two processes running the same run.
+// The record without what differs between two processes running the same run (the wall time, and so the
+// checksum over it).
 json comparable_record(const std::string& path) {
   json record = json::parse(read_text(path));
   record.erase("wall_time_seconds");
+  record.erase("checksum");
   return record;
 }
 
