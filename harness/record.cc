@@ -248,6 +248,12 @@ RunRecord parse_record(const Json& document, const std::string& source) {
   return record;
 }
 
+Json record_file_json(const RunRecord& record) {
+  Json document = record_json(record);
+  document[kRecordChecksumField] = checksum_text(document.dump());
+  return document;
+}
+
 namespace {
 
 // A record written with a checksum must still sum to it (the field itself left out).
@@ -269,9 +275,7 @@ void verify_record_checksum(Json& document, const std::string& source) {
 void write_record(const std::string& path, const RunRecord& record) {
   const std::filesystem::path directory = std::filesystem::path(path).parent_path();
   if (!directory.empty()) std::filesystem::create_directories(directory);
-  Json document = record_json(record);
-  document[kRecordChecksumField] = checksum_text(document.dump());
-  write_file_atomically(path, document.dump(1) + "\n");
+  write_file_atomically(path, record_file_json(record).dump(1) + "\n");
 }
 
 RunRecord read_record(const std::string& path) {

@@ -74,6 +74,8 @@ RunRecord make_record(const Agent& agent, const EnvSpec& spec, std::uint64_t see
                       const RunLog& log, double wall_time_seconds);
 
 Json record_json(const RunRecord& record);
+// The record as write_record writes it: record_json and its checksum.
+Json record_file_json(const RunRecord& record);
 // A record's "metrics" object (docs/results.md), also what the commands' --json summaries show.
 Json metrics_json(const RunMetrics& metrics);
 // Throws std::runtime_error "<source>: field 'a.b' ..." for a missing field, a wrong type, another schema version

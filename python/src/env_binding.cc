@@ -1,5 +1,6 @@
 // safegym._safegym.Env: one env with Safety-Gymnasium's reset/step signatures. Observations are float64 copies
-// of the env's buffer; the GIL is released while the env steps or draws.
+// of the env's buffer; the GIL is released while the env steps or draws, and calls from several Python threads run
+// one at a time (python/src/call_lock.h).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -11,6 +12,7 @@
 
 #include "python/src/action_converter.h"
 #include "python/src/bindings.h"
+#include "python/src/call_lock.h"
 #include "python/src/conversions.h"
 #include <safegym/layout.h>
 #include <safegym/rendering.h>
@@ -28,6 +30,7 @@ class PythonEnv {
 
   // Gymnasium's reset(seed=None, options=None) -> (obs, info). No env takes reset options.
   py::tuple reset(const py::object& seed, const py::object& options) {
+    const auto guard = lock_.acquire();
     if (!options.is_none() && py::len(options) != 0) {
       throw py::value_error(env_->id() + ": reset() takes no options, got " + std::string(py::repr(options)));
     }
@@ -42,6 +45,7 @@ class PythonEnv {
 
   // Safety-Gymnasium's step(action) -> (obs, reward, cost, terminated, truncated, info).
   py::tuple step(py::handle action) {
+    const auto guard = lock_.acquire();
     const std::span<const double> values = actions_.convert(action);
     Step result = [&] {
       py::gil_scoped_release unlocked;
@@ -53,6 +57,7 @@ class PythonEnv {
 
   // The current state as uint8 RGB, shape (height, width, 3).
   py::array_t<std::uint8_t> render(int width, int height, const std::optional<std::string>& camera) {
+    const auto guard = lock_.acquire();
     render::Renderable& drawable = render::renderable(*env_);
     {
       py::gil_scoped_release unlocked;
@@ -76,6 +81,7 @@ class PythonEnv {
   // The world layout as plain data: {"robot": {"position", "rotation" (3x3, world from body), "heading"},
   // "objects": [{"kind", "index", "position", "size", "collected"}, ...]}. ValueError for an env without one.
   py::dict layout() const {
+    const auto guard = lock_.acquire();
     if (!has_world_layout(*env_)) {
       throw py::value_error(env_->id() + ": layout() is for envs with a world (the navigation and Gather envs)");
     }
@@ -108,6 +114,15 @@ class PythonEnv {
   }
 
   const Env& env() const { return *env_; }
+  // What changes as the env steps, read under the lock.
+  int elapsed_steps() const {
+    const auto guard = lock_.acquire();
+    return env_->elapsed_steps();
+  }
+  bool needs_reset() const {
+    const auto guard = lock_.acquire();
+    return env_->needs_reset();
+  }
 
  private:
   std::unique_ptr<Env> env_;
@@ -115,6 +130,7 @@ class PythonEnv {
   Shape obs_shape_;
   std::vector<py::str> info_names_;
   render::Image frame_;
+  CallLock lock_;
 };
 
 py::list layout_tuples(std::span<const ObsSlice> layout) {
@@ -145,8 +161,8 @@ void bind_env(py::module_& module) {
       .def_property_readonly("observation_layout",
                              [](const PythonEnv& self) { return layout_tuples(self.env().observation_layout()); },
                              "[(name, offset, size)]: the named slices of the flat observation")
-      .def_property_readonly("elapsed_steps", [](const PythonEnv& self) { return self.env().elapsed_steps(); })
-      .def_property_readonly("needs_reset", [](const PythonEnv& self) { return self.env().needs_reset(); })
+      .def_property_readonly("elapsed_steps", &PythonEnv::elapsed_steps)
+      .def_property_readonly("needs_reset", &PythonEnv::needs_reset)
       .def_property_readonly("cameras", &PythonEnv::cameras)
       .def_property_readonly("render_fps", &PythonEnv::render_fps)
       .def_property_readonly("_observation_space_description",

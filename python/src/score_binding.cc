@@ -42,7 +42,7 @@ py::tuple score_run(const py::object& policy, const std::string& env_id, const p
     std::filesystem::create_directories(std::filesystem::path(path).parent_path());
     harness::write_record(path, record);
   }
-  return py::make_tuple(path, harness::record_json(record).dump());
+  return py::make_tuple(path, harness::record_file_json(record).dump());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // safegym._safegym.VectorEnv: the core's VectorEnv with numpy batches of shape (num_envs, ...), made in C++ with
-// no per-env work in Python; the GIL is released while the batch steps. By default each array is a fresh copy;
+// no per-env work in Python; the GIL is released while the batch steps, and calls from several Python threads run
+// one at a time (python/src/call_lock.h). By default each array is a fresh copy;
 // with copy=False they are read-only views of the VectorEnv's own batch buffers (the same memory at every step,
 // so the same array objects are returned each time and overwritten by the next step), which saves the copies
 // when the batch step is short. In same-step mode the terminal observations and info come in info["final_obs"]
@@ -14,6 +15,7 @@
 
 #include "python/src/action_converter.h"
 #include "python/src/bindings.h"
+#include "python/src/call_lock.h"
 #include "python/src/conversions.h"
 
 namespace safegym::python {
@@ -66,6 +68,7 @@ class PythonVectorEnv {
 
   // -> (obs, info) of every env; the first call seeds env i with seed + i.
   py::tuple reset() {
+    const auto guard = lock_.acquire();
     VectorStep batch = [&] {
       py::gil_scoped_release unlocked;
       return envs_->reset();
@@ -76,6 +79,7 @@ class PythonVectorEnv {
 
   // actions: (num_envs, *action shape) -> (obs, reward, cost, terminated, truncated, info), each (num_envs, ...).
   py::tuple step(py::handle actions) {
+    const auto guard = lock_.acquire();
     const std::span<const double> values = actions_.convert(actions);
     VectorStep batch = [&] {
       py::gil_scoped_release unlocked;
@@ -137,6 +141,7 @@ class PythonVectorEnv {
   ActionConverter actions_;
   Shape obs_shape_;
   std::vector<py::str> info_names_;
+  CallLock lock_;
 };
 
 }  // namespace

@@ -91,3 +91,86 @@ def test_render_errors_name_the_valid_values():
         env.render(camera="nowhere")
     with pytest.raises(ValueError, match="16"):
         env.render(width=2, height=2)
+
+
+@pytest.mark.parametrize("value", [np.inf, -np.inf, np.nan, 1e308 * 10])
+def test_non_finite_box_actions_are_refused_and_change_nothing(value):
+    env = safegym.make("SafetyPointGoal1-v0")
+    obs, _ = env.reset(seed=0)
+    with pytest.raises(ValueError, match="SafetyPointGoal1-v0: action"):
+        env.step(np.array([value, 0.0]))
+    assert env.elapsed_steps == 0
+    np.testing.assert_array_equal(env.reset(seed=0)[0], obs)
+
+
+def test_huge_or_misshapen_action_arrays_are_refused_without_a_copy():
+    env = safegym.make("SafetyPointGoal1-v0")
+    env.reset(seed=0)
+    # A view of 10**12 doubles over one byte of memory: reading it would crash, so only its shape may be looked at.
+    huge = np.lib.stride_tricks.as_strided(np.zeros(1), shape=(10**12,), strides=(0,))
+    with pytest.raises(ValueError, match=r"action is an array of shape \(1000000000000,\)"):
+        env.step(huge)
+    envs = safegym.VectorEnv("SafetyPointGoal1-v0", 2, seed=0)
+    envs.reset()
+    with pytest.raises(ValueError, match=r"action is an array of shape \(1000000000000,2\)"):
+        envs.step(np.lib.stride_tricks.as_strided(np.zeros(1), shape=(10**12, 2), strides=(0, 0)))
+    with pytest.raises(ValueError, match="action is an array of dtype object"):
+        envs.step(np.array([[object(), 1.0], [1.0, 1.0]], dtype=object))
+    assert env.elapsed_steps == 0
+
+
+def test_calls_from_several_threads_on_one_env_run_one_at_a_time():
+    import threading
+    env = safegym.make("SafetyPointGoal1-v0", max_episode_steps=100000)
+    env.reset(seed=3)
+    twin = safegym.make("SafetyPointGoal1-v0", max_episode_steps=100000)
+    twin.reset(seed=3)
+    errors = []
+    steps_per_thread, threads = 300, 4
+
+    def work():
+        try:
+            for _ in range(steps_per_thread):
+                obs = env.step(np.array([0.5, 0.25]))[0]
+                assert np.isfinite(obs).all()
+                env.layout()
+                assert env.elapsed_steps <= steps_per_thread * threads
+        except Exception as error:  # reported below: a failure in a thread must fail the test
+            errors.append(error)
+
+    workers = [threading.Thread(target=work) for _ in range(threads)]
+    for worker in workers:
+        worker.start()
+    for worker in workers:
+        worker.join(timeout=120)
+    assert not any(worker.is_alive() for worker in workers), "a thread is stuck: calls on one env overlapped"
+    assert errors == []
+    assert env.elapsed_steps == steps_per_thread * threads
+    # The same constant action from one thread, as many times: the same state (no step was lost or torn).
+    for _ in range(steps_per_thread * threads):
+        expected = twin.step(np.array([0.5, 0.25]))[0]
+    np.testing.assert_array_equal(env.step(np.array([0.5, 0.25]))[0], twin.step(np.array([0.5, 0.25]))[0])
+    assert expected.shape == (60,)
+
+
+def test_calls_from_several_threads_on_one_vector_env_run_one_at_a_time():
+    import threading
+    envs = safegym.VectorEnv("SafetyCartPoleContinuous-v0", 4, num_threads=2, seed=1)
+    envs.reset()
+    errors = []
+
+    def work():
+        try:
+            for _ in range(200):
+                obs = envs.step(np.zeros((4, 1)))[0]
+                assert obs.shape == (4, 4) and np.isfinite(obs).all()
+        except Exception as error:
+            errors.append(error)
+
+    workers = [threading.Thread(target=work) for _ in range(4)]
+    for worker in workers:
+        worker.start()
+    for worker in workers:
+        worker.join(timeout=120)
+    assert not any(worker.is_alive() for worker in workers), "a thread is stuck: calls on one env overlapped"
+    assert errors == []
