@@ -23,9 +23,11 @@ void pin_to_cpu(std::thread& thread, int cpu) {
 WorkerPool::WorkerPool(int num_workers, bool pin_threads, std::chrono::microseconds spin) : spin_(spin) {
   const int cpu_count = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (int index = 0; index < num_workers; ++index) {
-    workers_.push_back(std::make_unique<Worker>());
-    workers_.back()->thread = std::thread([this, index] { run(index); });
-    if (pin_threads) pin_to_cpu(workers_.back()->thread, (index + 1) % cpu_count);
+    // The thread is given its Worker, never an index into workers_: the vector grows while the first threads run
+    // (ThreadSanitizer found a worker reading workers_ while push_back reallocated it).
+    Worker& worker = *workers_.emplace_back(std::make_unique<Worker>());
+    worker.thread = std::thread([this, &worker, index] { run(worker, index); });
+    if (pin_threads) pin_to_cpu(worker.thread, (index + 1) % cpu_count);
   }
 }
 
@@ -52,8 +54,7 @@ void WorkerPool::wait() {
   spin_then_wait(running_, [](std::uint32_t running) { return running == 0; }, spin_);
 }
 
-void WorkerPool::run(int index) {
-  Worker& worker = *workers_[index];
+void WorkerPool::run(Worker& worker, int index) {
   std::uint32_t seen = 0;
   for (;;) {
     const auto woken = [seen](std::uint32_t value) { return value != seen; };

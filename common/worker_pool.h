@@ -42,7 +42,7 @@ class WorkerPool {
     std::thread thread;
   };
 
-  void run(int index);
+  void run(Worker& worker, int index);
 
   std::chrono::microseconds spin_;
   alignas(64) std::atomic<std::uint32_t> running_{0};  // starts not yet finished, over all workers

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <set>
 #include <span>
 #include <stdexcept>
@@ -284,7 +285,7 @@ TEST_CASE("the envs write straight into the batch buffers", "[vector_env]") {
   CHECK(std::ranges::equal(step.env_ids, std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7}));
 }
 
-TEST_CASE("async recv returns batch_size envs with their ids, each once per send cycle", "[vector_env]") {
+TEST_CASE("async recv returns batch_size distinct envs with their ids, each row its env's own next step", "[vector_env]") {
   const int num_envs = 12;
   const int batch_size = GENERATE(4, 6, 12);
   const int threads = GENERATE(1, 2);
@@ -305,26 +306,37 @@ TEST_CASE("async recv returns batch_size envs with their ids, each once per send
   for (int i = 0; i < num_envs; ++i) actions[i] = action_for(i);
   envs.send(actions, all_ids);
 
-  for (int cycle = 0; cycle < 20; ++cycle) {
-    std::multiset<int> seen;
-    for (int b = 0; b < num_envs / batch_size; ++b) {
-      const VectorStep batch = envs.recv();
-      REQUIRE(batch.env_ids.size() == static_cast<std::size_t>(batch_size));
-      const std::vector<int> ids(batch.env_ids.begin(), batch.env_ids.end());
-      std::vector<double> next(batch_size);
-      for (int r = 0; r < batch_size; ++r) {
-        const int i = ids[r];
-        seen.insert(i);
-        const double action = action_for(i);
-        REQUIRE(row_of(batch, r, envs.obs_dim(), envs.info_dim()) == loop.step(i, {&action, 1}));
-        ++steps_taken[i];
-        next[r] = action_for(i);
-      }
-      envs.send(next, ids);
+  // Results come in the order they finish, so an env sent again may come back before another env's earlier
+  // send (a worker holding that env may be descheduled): which envs share a batch depends on timing, and a batch
+  // never holds an env twice, since an env is sent again only after it was received.
+  const auto receive = [&](bool send_again) {
+    const VectorStep batch = envs.recv();
+    REQUIRE(batch.env_ids.size() == static_cast<std::size_t>(batch_size));
+    const std::vector<int> ids(batch.env_ids.begin(), batch.env_ids.end());
+    REQUIRE(std::set<int>(ids.begin(), ids.end()).size() == ids.size());
+    std::vector<double> next(batch_size);
+    for (int r = 0; r < batch_size; ++r) {
+      const int i = ids[r];
+      const double action = action_for(i);
+      REQUIRE(row_of(batch, r, envs.obs_dim(), envs.info_dim()) == loop.step(i, {&action, 1}));
+      ++steps_taken[i];
+      next[r] = action_for(i);
     }
-    REQUIRE(seen == std::multiset<int>(all_ids.begin(), all_ids.end()));
+    if (send_again) envs.send(next, ids);
+    return ids;
+  };
+  const int batches_per_round = num_envs / batch_size;
+  for (int b = 0; b < 20 * batches_per_round; ++b) receive(/*send_again=*/true);
+  // Every env is in flight exactly once: receiving them all without sending gives each env once.
+  std::multiset<int> last;
+  for (int b = 0; b < batches_per_round; ++b) {
+    for (const int i : receive(/*send_again=*/false)) last.insert(i);
   }
+  CHECK(last == std::multiset<int>(all_ids.begin(), all_ids.end()));
+  CHECK(std::accumulate(steps_taken.begin(), steps_taken.end(), 0) == 21 * num_envs);
 }
+
+
 
 TEST_CASE("VectorEnv rejects bad input before any env moves", "[vector_env]") {
   const int num_envs = 6;
