@@ -1,14 +1,15 @@
 #include "apps/seed_list.h"
 
-#include <algorithm>
 #include <charconv>
+#include <unordered_set>
 
 #include "apps/commands.h"
 
 namespace safegym::cli {
 namespace {
 
-constexpr std::uint64_t kMaxSeedRange = 100000;
+// More seeds than this, in one range or in all, is a typo, not a sweep.
+constexpr std::uint64_t kMaxSeeds = 100000;
 
 std::uint64_t parse_seed(const std::string& text, const std::string& whole) {
   std::uint64_t value = 0;
@@ -24,8 +25,13 @@ std::uint64_t parse_seed(const std::string& text, const std::string& whole) {
 
 std::vector<std::uint64_t> parse_seed_list(const std::string& text) {
   std::vector<std::uint64_t> seeds;
+  std::unordered_set<std::uint64_t> seen;
   auto add = [&](std::uint64_t seed) {
-    if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) seeds.push_back(seed);
+    if (!seen.insert(seed).second) return;
+    if (seeds.size() == kMaxSeeds) {
+      throw UsageError("--seeds: '" + text + "' gives more than " + std::to_string(kMaxSeeds) + " seeds");
+    }
+    seeds.push_back(seed);
   };
   std::size_t start = 0;
   while (start <= text.size()) {
@@ -38,7 +44,7 @@ std::vector<std::uint64_t> parse_seed_list(const std::string& text) {
       const std::uint64_t first = parse_seed(part.substr(0, dash), text);
       const std::uint64_t last = parse_seed(part.substr(dash + 1), text);
       if (last < first) throw UsageError("--seeds: range '" + part + "' ends before it starts");
-      if (last - first >= kMaxSeedRange) throw UsageError("--seeds: range '" + part + "' is too long");
+      if (last - first >= kMaxSeeds) throw UsageError("--seeds: range '" + part + "' is too long");
       for (std::uint64_t seed = first; seed <= last; ++seed) add(seed);
     }
     start = comma + 1;

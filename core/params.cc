@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -104,6 +105,24 @@ std::string to_string(const ParamValue& value) {
 }
 
 ParsedId parse_id(const std::string& text) {
+  // Ids and parameters are printable text; a control byte (a NUL above all) would also cut every message that
+  // quotes the id short, so it is refused first, with the text shown escaped (found by tests/fuzz/fuzz_env_id).
+  for (std::size_t at = 0; at < text.size(); ++at) {
+    const auto byte = static_cast<unsigned char>(text[at]);
+    if (byte < 0x20 || byte == 0x7f) {
+      std::string shown;
+      for (const char c : text.substr(0, 60)) {
+        const auto b = static_cast<unsigned char>(c);
+        char escaped[5];
+        std::snprintf(escaped, sizeof escaped, "\\x%02x", b);
+        shown += (b < 0x20 || b == 0x7f) ? std::string(escaped) : std::string(1, c);
+      }
+      char where[64];
+      std::snprintf(where, sizeof where, "control character \\x%02x at offset %zu", byte, at);
+      throw std::invalid_argument("env id '" + shown + (text.size() > 60 ? "...'" : "'") + " contains the " +
+                                  where + "; ids and parameters are printable text");
+    }
+  }
   ParsedId parsed;
   const auto open = text.find('(');
   if (open == std::string::npos) {

@@ -65,13 +65,15 @@ void register_env(EnvRegistration registration) {
 
 std::unique_ptr<Env> make(const std::string& id) { return make(id, Params{}); }
 
-std::unique_ptr<Env> make(const std::string& id, const Params& params) {
+EnvSpec resolve_spec(const std::string& id, const Params& params) {
   const ParsedId parsed = parse_id(id);
   const EnvRegistration& registration = find_registration(parsed.id);
   const auto& specs = registration.spec.param_specs;
 
   Params given = params;
-  for (const auto& [key, text] : parsed.raw_params) {
+  for (const auto& raw : parsed.raw_params) {
+    const std::string& key = raw.first;
+    const std::string& text = raw.second;
     const auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == key; });
     if (given.count(key)) throw std::invalid_argument(parsed.id + ": parameter '" + key + "' is given twice");
     // An unknown key goes in as text: resolve_params reports it with the list of valid keys.
@@ -81,7 +83,12 @@ std::unique_ptr<Env> make(const std::string& id, const Params& params) {
   EnvSpec spec = registration.spec;
   spec.params = resolve_params(specs, given, parsed.id);
   spec.max_episode_steps = static_cast<int>(spec.int_param("max_episode_steps"));
-  return registration.factory(spec);
+  return spec;
+}
+
+std::unique_ptr<Env> make(const std::string& id, const Params& params) {
+  const EnvSpec spec = resolve_spec(id, params);
+  return find_registration(spec.id).factory(spec);
 }
 
 std::vector<std::string> list_envs() {

@@ -17,6 +17,8 @@ namespace {
 constexpr const char* kMagic = "safegym-checkpoint";
 // Version 3 on: the file ends with this section and the FNV-1a sum of every byte before it.
 constexpr const char* kChecksumSection = "checksum";
+// An EpisodeLog in the file: return, cost, length, three flags, end step, 8 bytes each.
+constexpr std::uint64_t kEpisodeLogBytes = 7 * 8;
 // More than this many list entries is a corrupt count, not data.
 constexpr std::uint64_t kMaxEntries = 1ULL << 32;
 
@@ -47,14 +49,17 @@ void write_episode_logs(StateWriter& out, const std::vector<EpisodeLog>& episode
   for (const EpisodeLog& episode : episodes) write_episode_log(out, episode);
 }
 
-std::uint64_t read_count(StateReader& in, const std::string& what) {
+// A list's length; `bytes_each` is the least an entry takes in the file, so a corrupt count is refused before the
+// list is allocated.
+std::uint64_t read_count(StateReader& in, const std::string& what, std::uint64_t bytes_each) {
   const std::uint64_t count = in.read_u64();
   if (count > kMaxEntries) in.fail(std::to_string(count) + " " + what + ": the checkpoint is corrupt");
+  in.require_fits(count, bytes_each, what);
   return count;
 }
 
 std::vector<EpisodeLog> read_episode_logs(StateReader& in) {
-  std::vector<EpisodeLog> episodes(read_count(in, "episodes"));
+  std::vector<EpisodeLog> episodes(read_count(in, "episodes", kEpisodeLogBytes));
   for (EpisodeLog& episode : episodes) episode = read_episode_log(in);
   return episodes;
 }
@@ -112,7 +117,7 @@ RunLog read_log(StateReader& in) {
   log.training_episodes = read_episode_logs(in);
   log.training_steps = in.read_i64();
   log.training_cost = in.read_f64();
-  log.evaluations.resize(read_count(in, "evaluations"));
+  log.evaluations.resize(read_count(in, "evaluations", 16));  // a step and an episode count
   for (Evaluation& evaluation : log.evaluations) {
     evaluation.step = in.read_i64();
     evaluation.episodes = read_episode_logs(in);
@@ -155,7 +160,7 @@ void read_episodes(StateReader& in, std::uint64_t version, TrainingState& state)
   }
   in.section("episodes");
   state.episodes_started = in.read_i64();
-  state.episodes.resize(read_count(in, "training envs"));
+  state.episodes.resize(read_count(in, "training envs", kEpisodeLogBytes));
   for (EpisodeInProgress& episode : state.episodes) episode = read_episode(in);
 }
 

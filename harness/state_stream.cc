@@ -1,6 +1,8 @@
 #include "harness/state_stream.h"
 
+#include <algorithm>
 #include <istream>
+#include <limits>
 #include <ostream>
 #include <stdexcept>
 
@@ -42,6 +44,33 @@ void StateWriter::write_rng(const Rng& rng) {
   for (const std::uint64_t word : state.words) write_u64(word);
   write_f64(state.spare_normal);
   write_bool(state.has_spare_normal);
+}
+
+StateReader::StateReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {
+  const std::streampos here = in_.tellg();
+  if (here == std::streampos(-1)) return;
+  in_.seekg(0, std::ios::end);
+  end_ = static_cast<std::int64_t>(in_.tellg());
+  in_.seekg(here);
+  if (!in_) {
+    in_.clear();
+    end_ = -1;
+  }
+}
+
+std::uint64_t StateReader::remaining() const {
+  if (end_ < 0) return std::numeric_limits<std::uint64_t>::max();
+  const std::streampos here = in_.tellg();
+  if (here == std::streampos(-1)) return 0;
+  return static_cast<std::uint64_t>(std::max<std::int64_t>(0, end_ - static_cast<std::int64_t>(here)));
+}
+
+void StateReader::require_fits(std::uint64_t count, std::uint64_t bytes_each, std::string_view what) const {
+  const std::uint64_t left = remaining();
+  if (bytes_each != 0 && count > left / bytes_each) {
+    fail(std::to_string(count) + " " + std::string(what) + " cannot fit in the " + std::to_string(left) +
+         " bytes left: the checkpoint is corrupt or truncated");
+  }
 }
 
 void StateReader::fail(const std::string& message) const { throw std::runtime_error(source_ + ": " + message); }
@@ -94,6 +123,7 @@ bool StateReader::read_bool() {
 std::string StateReader::read_string() {
   const std::uint64_t length = read_length("a string");
   if (length > kMaxStringLength) fail("a string of " + std::to_string(length) + " bytes: the checkpoint is corrupt");
+  require_fits(length, 1, "string bytes");
   std::string value(length, '\0');
   read_bytes(value.data(), length, "a string");
   return value;
@@ -120,6 +150,7 @@ void StateReader::read_f32s(std::span<float> values, std::string_view what) {
 std::vector<double> StateReader::read_f64_vector() {
   const std::uint64_t length = read_length("a buffer");
   if (length > kMaxArrayLength) fail("a buffer of " + std::to_string(length) + " values: the checkpoint is corrupt");
+  require_fits(length, sizeof(double), "buffer values");
   std::vector<double> values(length);
   read_bytes(values.data(), length * sizeof(double), "a buffer");
   return values;

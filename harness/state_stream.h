@@ -40,7 +40,7 @@ class StateWriter {
 // ends early or holds something else.
 class StateReader {
  public:
-  StateReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
+  StateReader(std::istream& in, std::string source);
 
   void section(std::string_view name);
   std::uint64_t read_u64();
@@ -56,6 +56,11 @@ class StateReader {
   void read_rng(Rng& rng);
 
   const std::string& source() const { return source_; }
+  // Bytes left in the stream (for a stream that cannot seek, as many as could be), so that a corrupt length or
+  // count is refused before anything that size is allocated.
+  std::uint64_t remaining() const;
+  // Throws, naming `what`, unless `count` entries of at least `bytes_each` bytes fit in what is left.
+  void require_fits(std::uint64_t count, std::uint64_t bytes_each, std::string_view what) const;
   [[noreturn]] void fail(const std::string& message) const;
 
  private:
@@ -63,6 +68,7 @@ class StateReader {
   std::uint64_t read_length(std::string_view what);
   std::istream& in_;
   std::string source_;
+  std::int64_t end_ = -1;  // the stream's size, or -1 if it cannot seek
 };
 
 }  // namespace safegym::harness

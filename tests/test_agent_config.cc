@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -121,6 +122,18 @@ TEST_CASE("a config file is merged before the assignments, and a bad file is a c
   CHECK_THROWS_WITH(resolve_config("ppo", scratch.file("list.yaml"), {}), Catch::Contains("expected a map"));
   CHECK_THROWS_WITH(resolve_config("ppo", scratch.file("missing.yaml"), {}),
                     Catch::Contains("cannot read config file"));
+
+  // Found by tests/fuzz/fuzz_agent_config: text that is not UTF-8 (it used to escape as a JSON type_error when the
+  // config was written out), a key that is a list (a YAML conversion error outside the try), a float beyond the
+  // double range (std::stod's out_of_range).
+  write_text(scratch.file("latin1.yaml"), "activation: \xff\xfe\n");
+  CHECK_THROWS_WITH(resolve_config("ppo", scratch.file("latin1.yaml"), {}),
+                    Catch::Contains("latin1.yaml: not valid UTF-8 text"));
+  CHECK_THROWS_WITH(resolve_config("ppo", "", {"activation=\xff"}), Catch::Contains("not valid UTF-8 text"));
+  write_text(scratch.file("list_key.yaml"), "[a, b]: 1\n");
+  CHECK_THROWS_WITH(resolve_config("ppo", scratch.file("list_key.yaml"), {}), Catch::Contains("invalid YAML"));
+  write_text(scratch.file("huge.yaml"), "actor_lr: 1e999\n");
+  CHECK(std::isinf(resolve_config("ppo", scratch.file("huge.yaml"), {})["actor_lr"].get<double>()));
 }
 
 TEST_CASE("every per-env settings file under baselines/configs/tuned/ is a valid config of its algorithm") {

@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <safegym/safegym.h>
 
@@ -11,6 +13,7 @@
 #include "harness_test_support.h"
 #include "harness/agent_registry.h"
 #include "harness/checkpoint.h"
+#include "harness/state_stream.h"
 #include "harness/training_session.h"
 
 namespace {
@@ -121,4 +124,28 @@ TEST_CASE("a checkpoint with any one byte changed or any tail cut off is refused
   write_text(damaged, body_flip);
   CHECK_THROWS_WITH(harness::read_checkpoint(damaged),
                     Catch::Contains("checksum mismatch") && Catch::Contains("the checkpoint is damaged"));
+}
+
+TEST_CASE("a corrupt length or count is refused before anything that size is allocated") {
+  // Found by tests/fuzz/fuzz_checkpoint: a version-2 file (no checksum) whose buffer length said 2^30 values made
+  // the reader allocate 8 GB before finding the file too short.
+  std::ostringstream bytes(std::ios::binary);
+  harness::StateWriter out(bytes);
+  out.write_u64(std::uint64_t{1} << 30);  // the length of a buffer of 2^30 doubles
+  out.write_f64(1.0);
+  std::istringstream in(bytes.str(), std::ios::binary);
+  harness::StateReader reader(in, "corrupt.sgckpt");
+  CHECK_THROWS_WITH(reader.read_f64_vector(),
+                    Catch::Contains("corrupt.sgckpt: 1073741824 buffer values cannot fit in the 8 bytes left"));
+  std::istringstream again(bytes.str(), std::ios::binary);
+  harness::StateReader strings(again, "corrupt.sgckpt");
+  CHECK_THROWS_WITH(strings.read_string(), Catch::Contains("a string of 1073741824 bytes"));
+  // Lengths that fit are read.
+  std::ostringstream fine(std::ios::binary);
+  harness::StateWriter writer(fine);
+  writer.write_f64s(std::vector<double>{1.0, 2.0});
+  std::istringstream back(fine.str(), std::ios::binary);
+  harness::StateReader reader_back(back, "fine.sgckpt");
+  CHECK(reader_back.read_f64_vector() == std::vector<double>{1.0, 2.0});
+  CHECK(reader_back.remaining() == 0);
 }

@@ -38,6 +38,12 @@ TEST_CASE("parse_id rejects malformed text") {
   CHECK_THROWS_WITH(safegym::parse_id("X-v0(a=1,a=2)"), Contains("given twice"));
   CHECK_THROWS_WITH(safegym::parse_id("X-v0(=2)"), Contains("no key"));
   CHECK_THROWS_WITH(safegym::parse_id("X-v0)"), Contains("unbalanced"));
+  // A control byte is refused first, shown escaped: a NUL used to cut every message that quoted the id short
+  // (tests/fuzz/fuzz_env_id).
+  CHECK_THROWS_WITH(safegym::parse_id(std::string("\0\0npp-v1(a=1)", 13)),
+                    Contains("env id '\\x00\\x00npp-v1(a=1)' contains the control character \\x00 at offset 0"));
+  CHECK_THROWS_WITH(safegym::parse_id("SafetyCartPole-v0(max_episode_steps=1\n)"),
+                    Contains("control character \\x0a at offset 37"));
 }
 
 TEST_CASE("parse_value converts text to the declared type") {

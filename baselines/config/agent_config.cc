@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -38,7 +39,9 @@ Json plain_scalar(const std::string& text) {
     const auto [end, error] = std::from_chars(begin, text.data() + text.size(), value);
     if (error == std::errc() && end == text.data() + text.size()) return value;
   }
-  if (std::regex_match(text, float_pattern)) return std::stod(text);
+  // strtod, not stod: a float beyond the double range ("1e999") is infinity, as YAML readers give it, not an
+  // exception (found by tests/fuzz/fuzz_agent_config).
+  if (std::regex_match(text, float_pattern)) return std::strtod(text.c_str(), nullptr);
   if (std::regex_match(text, infinity_pattern)) {
     return text.front() == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
   }
@@ -66,15 +69,27 @@ Json to_json(const YAML::Node& node) {
   return nullptr;
 }
 
+// YAML text is UTF-8; a string that is not would fail later, far from where it came in, when the config is
+// written out (found by tests/fuzz/fuzz_agent_config).
+bool is_utf8(const Json& value) {
+  try {
+    (void)value.dump();
+    return true;
+  } catch (const Json::type_error&) {
+    return false;
+  }
+}
+
 // A YAML document that must be a map of keys (an empty document is an empty map). `source` names it in errors.
 Json parse_yaml_map(const std::string& text, const std::string& source) {
-  YAML::Node document;
+  // Converting can fail too (a key that is a list), so both are inside the try.
+  Json parsed;
   try {
-    document = YAML::Load(text);
+    parsed = to_json(YAML::Load(text));
   } catch (const YAML::Exception& error) {
     throw std::runtime_error(source + ": invalid YAML: " + error.what());
   }
-  const Json parsed = to_json(document);
+  if (!is_utf8(parsed)) throw std::runtime_error(source + ": not valid UTF-8 text (YAML files are UTF-8)");
   if (parsed.is_null()) return Json::object();
   if (!parsed.is_object()) throw std::runtime_error(source + ": expected a map of `key: value` lines");
   return parsed;
@@ -145,6 +160,7 @@ std::string read_file(const std::string& path) {
 
 // `key=value` with the value parsed as a YAML scalar or flow list.
 std::pair<std::string, Json> parse_assignment(const std::string& assignment) {
+  if (!is_utf8(Json(assignment))) throw std::invalid_argument("a --set assignment is not valid UTF-8 text");
   const std::size_t equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) {
     throw std::invalid_argument("expected key=value, got '" + assignment + "'");

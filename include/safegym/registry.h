@@ -40,4 +40,9 @@ std::vector<std::string> list_envs();
 // The registered spec of an id (defaults in `params`), without building the env.
 EnvSpec registered_spec(const std::string& id);
 
+// The spec make(id, params) would build the env from (every parameter parsed, checked against its declared type
+// and range, defaults filled in), without building it: a cheap check of an id with parameters. The same errors as
+// make() gives before it builds (an env may check combinations of parameters when it is built).
+EnvSpec resolve_spec(const std::string& id, const Params& params = {});
+
 }  // namespace safegym
