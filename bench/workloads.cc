@@ -1,7 +1,5 @@
 #include "bench/workloads.h"
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <chrono>
 #include <span>
@@ -9,6 +7,8 @@
 #include <safegym/registry.h>
 #include <safegym/rng.h>
 #include <safegym/space.h>
+
+#include "common/heap_in_use.h"
 
 namespace safegym::bench {
 namespace {
@@ -30,11 +30,6 @@ std::vector<std::vector<double>> sampled_batches(const Space& space, int num_env
 template <typename T>
 void keep(const T& value) {
   asm volatile("" : : "g"(&value) : "memory");
-}
-
-std::size_t heap_in_use() {
-  const struct mallinfo2 info = mallinfo2();
-  return info.uordblks + info.hblkhd;
 }
 
 }  // namespace

@@ -87,9 +87,8 @@ class PlainLoopWorkload {
   std::size_t batch_ = 0;
 };
 
-// Heap bytes one instance of `id` holds after make() and reset(): the growth of the allocator's in-use bytes
-// (glibc mallinfo2, also counting memory mapped for large blocks) over `count` live instances, divided by
-// count. Memory a library maps by itself, outside malloc, is not seen.
+// Heap bytes one instance of `id` holds after make() and reset(): the growth of the heap in use
+// (common/heap_in_use.h) over `count` live instances, divided by count.
 double heap_bytes_per_env(const std::string& id, int count = 16);
 
 // Calls run(n) with growing n until at least `seconds` of wall time are spent in one call (after one warm-up

@@ -22,6 +22,7 @@ packages=(
   libyaml-cpp-dev              # baselines/configs/: agent hyperparameters
   python3-dev pybind11-dev python3-numpy python3-pytest  # python/: the `import safegym` module and its tests
   chromium fonts-dejavu-core   # test_leaderboard_browser: the leaderboard page in headless Chromium
+  clang libclang-rt-14-dev     # scripts/fuzz.sh: libFuzzer (gcc's ASan, UBSan and TSan come with g++)
 )
 
 missing=()

@@ -24,9 +24,10 @@ foreach(source ${SAFEGYM_TEST_SOURCES})
 endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+  list(JOIN SAFEGYM_SANITIZER_FLAGS " " consumer_flags)
   add_test(NAME consumer_project
     COMMAND ${CMAKE_COMMAND} -DSAFEGYM_BUILD_DIR=${PROJECT_BINARY_DIR} -DSAFEGYM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+            "-DCONSUMER_FLAGS=${consumer_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 endif()
 
 # Golden trajectories: the rollout and hash code shared by test_golden and the tool that rewrites tests/golden/

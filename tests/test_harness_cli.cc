@@ -2,13 +2,13 @@
 // usage errors, a local sweep with worker processes and a 2-rank MPI sweep.
 #include <catch2/catch.hpp>
 
-#include "skip_test.h"
-
+#include <cstdlib>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "harness_test_support.h"
+#include "skip_test.h"
 
 namespace {
 
@@ -90,6 +90,11 @@ TEST_CASE("score rejects bad flags with exit code 2, an unknown env with exit co
   ScratchDir scratch;
   CHECK(run_safegym("score --agent random --env SafetyCartPole-v0 --seeds 3-1", scratch).exit_code == 2);
   CHECK(run_safegym("score --agent random --env SafetyCartPole-v0 --seeds 0,x", scratch).exit_code == 2);
+  // At most 100000 seeds in all (seen while writing tests/fuzz/fuzz_seed_list: the duplicate check was quadratic,
+  // so a long list took minutes, and there was no bound on the total).
+  const auto many = run_safegym("score --agent random --env SafetyCartPole-v0 --seeds 0-99999,100000-100009", scratch);
+  CHECK(many.exit_code == 2);
+  CHECK_THAT(many.err, Catch::Contains("gives more than 100000 seeds"));
   CHECK(run_safegym("score --agent clever --env SafetyCartPole-v0", scratch).exit_code == 2);
   CHECK(run_safegym("score --agent random --env SafetyCartPole-v0 --eval-every 0", scratch).exit_code == 2);
   CHECK(run_safegym("score --agent random --env SafetyCartPole-v0 --agent-config 5", scratch).exit_code == 2);
@@ -129,7 +134,15 @@ TEST_CASE("sweep under mpirun with 2 ranks splits the grid and rank 0 builds the
     safegym::test::skip_test("mpirun is not installed (scripts/setup.sh installs openmpi-bin): the MPI sweep cannot run");
   }
   const std::string out = scratch.file("results");
-  const auto result = run_command("mpirun --allow-run-as-root --oversubscribe -n 2 '" + std::string(SAFEGYM_CLI) +
+#if defined(__SANITIZE_ADDRESS__)
+  // Open MPI's leaks at exit (tests/sanitizers/lsan.supp) come through code without frame pointers: the ranks
+  // unwind every allocation fully so that the suppressions can match their stacks.
+  const char* options = std::getenv("ASAN_OPTIONS");
+  const std::string launcher = "ASAN_OPTIONS='" + std::string(options ? options : "") + ":fast_unwind_on_malloc=0' ";
+#else
+  const std::string launcher;
+#endif
+  const auto result = run_command(launcher + "mpirun --allow-run-as-root --oversubscribe -n 2 '" + std::string(SAFEGYM_CLI) +
                                       "' sweep --agents random,zero --envs SafetyCartPole-v0 --seeds 0-1 " +
                                       kSmallProtocol + " --out '" + out + "'",
                                   scratch);

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/heap_in_use.h"
 #include "environments/mujoco/mujoco_simulation.h"
 #include "render/mujoco_renderable.h"
 #include "render/mujoco_renderer.h"
@@ -130,7 +131,11 @@ double mean_brightness_of_row(const Image& image, int row) {
   return sum / (image.width * 3);
 }
 
+// The memory the process holds, for growth checks: its resident bytes. Under a sanitizer, whose quarantine keeps
+// freed blocks resident by design, the heap in use (every malloc, Mesa's included; memory the GL driver maps by
+// itself is then not seen, and LeakSanitizer checks leaks at exit).
 long resident_bytes() {
+  if (safegym::kSanitizerBuild) return static_cast<long>(safegym::heap_in_use());
   std::ifstream statm("/proc/self/statm");
   long total_pages = 0, resident_pages = 0;
   statm >> total_pages >> resident_pages;

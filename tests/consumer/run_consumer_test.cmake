@@ -1,7 +1,10 @@
 # The consumer test: install the built safegym into a scratch prefix, then configure, build and run
 # tests/consumer against that prefix alone. It shows that the installed headers, the exported
 # safegym::safegym target and the library's RPATH work for an outside project.
-#   cmake -DSAFEGYM_BUILD_DIR=<build tree> -DSAFEGYM_SOURCE_DIR=<repository> -P run_consumer_test.cmake
+#   cmake -DSAFEGYM_BUILD_DIR=<build tree> -DSAFEGYM_SOURCE_DIR=<repository> [-DCONSUMER_FLAGS=<flags>]
+#         -P run_consumer_test.cmake
+# CONSUMER_FLAGS: compile and link flags for the consumer, the sanitizer flags when safegym was built with them
+# (a program must link the sanitizer runtime first to load a sanitized library).
 cmake_minimum_required(VERSION 3.25)
 foreach(required SAFEGYM_BUILD_DIR SAFEGYM_SOURCE_DIR)
   if(NOT DEFINED ${required})
@@ -41,7 +44,8 @@ if(NOT stage_output MATCHES "${prefix}/share/safegym/published")
 endif()
 # The package registry is off so that nothing but the scratch prefix can provide safegym.
 run_stage(configure ${CMAKE_COMMAND} -S ${SAFEGYM_SOURCE_DIR}/tests/consumer -B ${consumer_build_dir}
-          -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+          -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+          "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}")
 file(STRINGS ${consumer_build_dir}/CMakeCache.txt found_package REGEX "^safegym_DIR:")
 if(NOT found_package MATCHES "=${prefix}/")
   message(FATAL_ERROR "consumer test: safegym was not found in the installed prefix ${prefix}: ${found_package}")

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Build the libFuzzer targets (tests/fuzz/, clang with ASan + UBSan) into BUILD_DIR (default build-fuzz/) and run
+# each for SECONDS (default 60) from its committed seed corpus tests/fuzz/corpus/<target>/ (new inputs go to a
+# scratch copy; the committed corpus changes only by hand). Prints per target the executions and the result; a
+# crash, hang (over 10 s on one input), leak or sanitizer report fails the run and leaves the input as
+# BUILD_DIR/findings/<target>/crash-*. Extra arguments: target names to run (default all).
+#   scripts/fuzz.sh [SECONDS] [TARGET...]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${BUILD_DIR:-$root/build-fuzz}"
+seconds="${1:-60}"
+[[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "$0: SECONDS must be a positive integer, got '$seconds'" >&2; exit 2; }
+shift || true
+command -v clang++ >/dev/null || { echo "$0: clang++ is not installed (scripts/setup.sh installs clang)" >&2; exit 1; }
+mkdir -p "$build_dir"
+CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSAFEGYM_FUZZ=ON \
+  -DSAFEGYM_BUILD_TESTS=OFF -DSAFEGYM_BUILD_BENCH=OFF -DSAFEGYM_WITH_PYTHON=OFF \
+  >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log" >&2; exit 1; }
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then
+  for source in "$root"/tests/fuzz/fuzz_*.cc; do targets+=("$(basename "$source" .cc)"); done
+fi
+cmake --build "$build_dir" -j "${JOBS:-$(nproc)}" --target "${targets[@]}"
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
+status=0
+for target in "${targets[@]}"; do
+  corpus="$build_dir/corpus/$target" findings="$build_dir/findings/$target"
+  rm -rf "$corpus" && mkdir -p "$corpus" "$findings"
+  cp "$root/tests/fuzz/corpus/$target/"* "$corpus/"
+  log="$build_dir/$target.log"
+  if TMPDIR="$build_dir" "$build_dir/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" >"$log" 2>&1; then
+    result="0 crashes"
+  else
+    result="FAILED (see $log and $findings/)"
+    status=1
+  fi
+  runs=$(grep -o "stat::number_of_executed_units: *[0-9]*" "$log" | grep -o "[0-9]*$" || echo "?")
+  echo "$target: $runs executions in ${seconds} s, $result"
+done
+exit $status
