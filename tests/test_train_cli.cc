@@ -8,6 +8,7 @@
 #include <safegym/safegym.h>
 
 #include "harness_test_support.h"
+#include "skip_test.h"
 #include "harness/agent_registry.h"
 #include "harness/checkpoint.h"
 #include "harness/training_session.h"
@@ -205,4 +206,39 @@ TEST_CASE("train --num-envs records the batch size, gives one record on any --th
                                   scratch);
   CHECK(uneven.exit_code != 0);
   CHECK_THAT(uneven.err, Catch::Contains("multiples of num_envs (4)"));
+}
+
+TEST_CASE("train killed with SIGKILL at several points and resumed each time writes the uninterrupted run's record") {
+  ScratchDir scratch;
+  const std::string run = "train ppo SafetyCartPole-v0 --steps 500000 --eval-every 100000 --eval-episodes 2 "
+                          "--checkpoint-every 5000 --set 'hidden_sizes=[8, 8]' --set steps_per_epoch=1000 "
+                          "--set update_iters=2";
+  const std::string whole = scratch.file("whole");
+  REQUIRE(run_safegym(run + " --out '" + whole + "'", scratch).exit_code == 0);
+
+  const std::string killed = scratch.file("killed");
+  int kills = 0;
+  for (const char* delay : {"0.3", "0.5", "0.7", "0.9", "1.1"}) {
+    if (fs::exists(killed + "/record.json")) break;
+    const bool resume = fs::exists(killed + "/checkpoint.sgckpt");
+    const auto attempt = safegym::harness_test::run_command(
+        std::string("timeout -s KILL ") + delay + " '" + SAFEGYM_CLI + "' " + run + (resume ? " --resume" : "") +
+            " --out '" + killed + "'",
+        scratch);
+    INFO(attempt.err);
+    if (attempt.exit_code == 137) {
+      ++kills;
+      // Whatever the moment, the directory holds a whole checkpoint or none, never a part of one.
+      for (const auto& entry : fs::directory_iterator(killed)) CHECK(entry.path().filename() != "record.json");
+    } else {
+      REQUIRE(attempt.exit_code == 0);
+    }
+  }
+  INFO(kills << " kills landed");
+  if (kills == 0) safegym::test::skip_test("every run finished before its kill: the machine is too fast for 0.3 s");
+  if (!fs::exists(killed + "/record.json")) {
+    REQUIRE(run_safegym(run + " --resume --out '" + killed + "'", scratch).exit_code == 0);
+  }
+  CHECK(comparable_record(killed + "/record.json") == comparable_record(whole + "/record.json"));
+  CHECK(kills >= 1);
 }
