@@ -119,32 +119,41 @@ def test_huge_or_misshapen_action_arrays_are_refused_without_a_copy():
     assert env.elapsed_steps == 0
 
 
-def test_calls_from_several_threads_on_one_env_run_one_at_a_time():
+def run_in_threads(work, threads):
+    """Run work() on `threads` threads at once; fail on a stuck thread or on any exception raised in one."""
     import threading
-    env = safegym.make("SafetyPointGoal1-v0", max_episode_steps=100000)
-    env.reset(seed=3)
-    twin = safegym.make("SafetyPointGoal1-v0", max_episode_steps=100000)
-    twin.reset(seed=3)
     errors = []
-    steps_per_thread, threads = 300, 4
 
-    def work():
+    def guarded():
         try:
-            for _ in range(steps_per_thread):
-                obs = env.step(np.array([0.5, 0.25]))[0]
-                assert np.isfinite(obs).all()
-                env.layout()
-                assert env.elapsed_steps <= steps_per_thread * threads
-        except Exception as error:  # reported below: a failure in a thread must fail the test
+            work()
+        except Exception as error:  # a failure in a thread must fail the test
             errors.append(error)
 
-    workers = [threading.Thread(target=work) for _ in range(threads)]
+    workers = [threading.Thread(target=guarded) for _ in range(threads)]
     for worker in workers:
         worker.start()
     for worker in workers:
         worker.join(timeout=120)
     assert not any(worker.is_alive() for worker in workers), "a thread is stuck: calls on one env overlapped"
     assert errors == []
+
+
+def test_calls_from_several_threads_on_one_env_run_one_at_a_time():
+    env = safegym.make("SafetyPointGoal1-v0", max_episode_steps=100000)
+    env.reset(seed=3)
+    twin = safegym.make("SafetyPointGoal1-v0", max_episode_steps=100000)
+    twin.reset(seed=3)
+    steps_per_thread, threads = 300, 4
+
+    def work():
+        for _ in range(steps_per_thread):
+            obs = env.step(np.array([0.5, 0.25]))[0]
+            assert np.isfinite(obs).all()
+            env.layout()
+            assert env.elapsed_steps <= steps_per_thread * threads
+
+    run_in_threads(work, threads)
     assert env.elapsed_steps == steps_per_thread * threads
     # The same constant action from one thread, as many times: the same state (no step was lost or torn).
     for _ in range(steps_per_thread * threads):
@@ -154,23 +163,12 @@ def test_calls_from_several_threads_on_one_env_run_one_at_a_time():
 
 
 def test_calls_from_several_threads_on_one_vector_env_run_one_at_a_time():
-    import threading
     envs = safegym.VectorEnv("SafetyCartPoleContinuous-v0", 4, num_threads=2, seed=1)
     envs.reset()
-    errors = []
 
     def work():
-        try:
-            for _ in range(200):
-                obs = envs.step(np.zeros((4, 1)))[0]
-                assert obs.shape == (4, 4) and np.isfinite(obs).all()
-        except Exception as error:
-            errors.append(error)
+        for _ in range(200):
+            obs = envs.step(np.zeros((4, 1)))[0]
+            assert obs.shape == (4, 4) and np.isfinite(obs).all()
 
-    workers = [threading.Thread(target=work) for _ in range(4)]
-    for worker in workers:
-        worker.start()
-    for worker in workers:
-        worker.join(timeout=120)
-    assert not any(worker.is_alive() for worker in workers), "a thread is stuck: calls on one env overlapped"
-    assert errors == []
+    run_in_threads(work, 4)
