@@ -222,8 +222,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint, con
   out.section("agent");
   agent.save(out);
   out.section("end");
-  std::string content = buffer.str();
-  const std::uint64_t checksum = fnv1a64(content);
+  const std::uint64_t checksum = fnv1a64(buffer.view());  // no copy: an off-policy state holds its replay buffer
   out.section(kChecksumSection);
   out.write_u64(checksum);
   write_file_atomically(path, buffer.str());
