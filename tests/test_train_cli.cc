@@ -228,8 +228,12 @@ TEST_CASE("train killed with SIGKILL at several points and resumed each time wri
     INFO(attempt.err);
     if (attempt.exit_code == 137) {
       ++kills;
-      // Whatever the moment, the directory holds a whole checkpoint or none, never a part of one.
-      for (const auto& entry : fs::directory_iterator(killed)) CHECK(entry.path().filename() != "record.json");
+      // Whatever the moment, the directory holds a whole checkpoint or none, never a part of one (the resume
+      // below reads it). A kill before the first write leaves no directory at all: a slow start, as under a
+      // sanitizer, can take longer than the shortest delay.
+      if (fs::exists(killed)) {
+        for (const auto& entry : fs::directory_iterator(killed)) CHECK(entry.path().filename() != "record.json");
+      }
     } else {
       REQUIRE(attempt.exit_code == 0);
     }
@@ -237,7 +241,8 @@ TEST_CASE("train killed with SIGKILL at several points and resumed each time wri
   INFO(kills << " kills landed");
   if (kills == 0) safegym::test::skip_test("every run finished before its kill: the machine is too fast for 0.3 s");
   if (!fs::exists(killed + "/record.json")) {
-    REQUIRE(run_safegym(run + " --resume --out '" + killed + "'", scratch).exit_code == 0);
+    const bool resume = fs::exists(killed + "/checkpoint.sgckpt");
+    REQUIRE(run_safegym(run + (resume ? " --resume" : "") + " --out '" + killed + "'", scratch).exit_code == 0);
   }
   CHECK(comparable_record(killed + "/record.json") == comparable_record(whole + "/record.json"));
   CHECK(kills >= 1);
