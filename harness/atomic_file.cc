@@ -41,13 +41,18 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   if (!written || !closed) fail(std::strerror(written ? errno : saved_errno));
 
   if (::rename(temporary.c_str(), path.c_str()) != 0) fail(std::strerror(errno));
-  // Make the rename itself durable.
+  // Make the rename itself durable. A folder that cannot be synced is reported: `path` holds the whole new
+  // content, but a power loss could still bring back the old.
   std::string directory = std::filesystem::path(path).parent_path().string();
   if (directory.empty()) directory = ".";
   const int directory_fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (directory_fd >= 0) {
-    ::fsync(directory_fd);
-    ::close(directory_fd);
+  if (directory_fd < 0) return;  // some file systems do not open folders; nothing more can be done there
+  const bool synced = ::fsync(directory_fd) == 0;
+  const int sync_errno = errno;
+  ::close(directory_fd);
+  if (!synced) {
+    throw std::runtime_error("cannot write '" + path + "': the new file is in place but its folder '" + directory +
+                             "' could not be synced: " + std::strerror(sync_errno));
   }
 }
 

@@ -8,7 +8,8 @@ namespace safegym::harness {
 // Write `content` to a temporary file in the same directory as `path` (`path`.tmp.<pid>, so concurrent writers of
 // the same path do not collide), fsync it, rename it over `path` and fsync the directory. `path` then holds either
 // its old content or the new one, whatever happens (a crash may leave a stray .tmp.<pid> file, never a partial
-// `path`). Throws std::runtime_error naming the path.
+// `path`). Any failing call throws std::runtime_error naming the path and the error, including a failed sync of
+// the folder after the rename (the new content is then in place, but not yet durable).
 void write_file_atomically(const std::string& path, const std::string& content);
 
 }  // namespace safegym::harness

@@ -49,3 +49,13 @@ add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scrip
   --root ${PROJECT_SOURCE_DIR})
 add_test(NAME layering_self_test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layering.py
   --self-test)
+
+# The shim test_fault_injection preloads into the `safegym` process to fail its n-th file-writing call. Built
+# without sanitizers: it is preloaded ahead of their runtimes.
+enable_language(C)
+add_library(safegym_fail_nth_write MODULE fault_injection/fail_nth_write.c)
+target_link_libraries(safegym_fail_nth_write PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(safegym_fail_nth_write PRIVATE -fno-sanitize=all)
+target_link_options(safegym_fail_nth_write PRIVATE -fno-sanitize=all)
+target_compile_definitions(test_fault_injection PRIVATE SAFEGYM_FAULT_SHIM="$<TARGET_FILE:safegym_fail_nth_write>")
+add_dependencies(test_fault_injection safegym_fail_nth_write)

@@ -30,6 +30,17 @@ struct PngError {
 
 void ignore_png_warning(png_structp, png_const_charp) {}
 
+// libpng's own writer reports a failed fwrite as "Write Error"; these name the system's error (a full disk, EIO).
+void write_to_file(png_structp png, png_bytep data, png_size_t length) {
+  if (std::fwrite(data, 1, length, static_cast<std::FILE*>(png_get_io_ptr(png))) != length) {
+    png_error(png, std::strerror(errno));
+  }
+}
+
+void flush_file(png_structp png) {
+  if (std::fflush(static_cast<std::FILE*>(png_get_io_ptr(png))) != 0) png_error(png, std::strerror(errno));
+}
+
 // Encode `image` into `file`; false with `error` set on failure. longjmp skips destructors, so only trivially
 // destructible objects live in this function.
 bool encode_png(std::FILE* file, const Image& image, PngError& error) {
@@ -44,7 +55,7 @@ bool encode_png(std::FILE* file, const Image& image, PngError& error) {
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, file);
+  png_set_write_fn(png, file, write_to_file, flush_file);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -54,7 +55,11 @@ VideoWriter::VideoWriter(std::string path, int width, int height, double frames_
   if (fd < 0) {
     throw std::runtime_error("video '" + path_ + "': cannot create a file in its folder: " + std::strerror(errno));
   }
-  ::close(fd);
+  if (::close(fd) != 0) {
+    const int error = errno;
+    std::remove(temporary_path_.c_str());
+    throw std::runtime_error("video '" + path_ + "': cannot create a file in its folder: " + std::strerror(error));
+  }
 }
 
 VideoWriter::~VideoWriter() {
