@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -24,6 +25,7 @@
 #include "apps/seed_list.h"
 #include "apps/text_format.h"
 #include "harness/agent_registry.h"
+#include "harness/run_lock.h"
 #include "harness/run_store.h"
 
 extern char** environ;
@@ -151,6 +153,14 @@ int run_local_jobs(const std::vector<Cell>& cells, const SweepOptions& options) 
   int failures = 0;
   while (next < pending.size() || !running.empty()) {
     while (next < pending.size() && static_cast<int>(running.size()) < options.jobs) {
+      // Cells another process (a second sweep on these results) is running go last: by then they are done, and
+      // the worker that waits for its lock finds the record.
+      const auto free = std::find_if(pending.begin() + static_cast<std::ptrdiff_t>(next), pending.end(),
+                                     [&](const Cell& cell) {
+                                       return !harness::run_locked_elsewhere(
+                                           harness::run_path(options.protocol.out, request_for(cell, options)));
+                                     });
+      if (free != pending.end()) std::rotate(pending.begin() + static_cast<std::ptrdiff_t>(next), free, free + 1);
       running.emplace(spawn_worker(pending[next], options), pending[next]);
       ++next;
     }

@@ -7,6 +7,7 @@
 #include <safegym/safegym.h>
 
 #include "harness/agent_registry.h"
+#include "harness/run_lock.h"
 
 namespace safegym::harness {
 namespace {
@@ -57,6 +58,9 @@ RunOutcome score_run(const RunRequest& request, const std::string& out_dir, cons
                      int threads) {
   RunOutcome outcome;
   outcome.path = run_path(out_dir, request);
+  // Another process running this cell (a second sweep on the same results) finishes it first; its record then
+  // stands for this run.
+  const RunLock lock(outcome.path);
   if (auto existing = done_record(request, outcome.path, outcome.replaced)) {
     outcome.status = RunStatus::Done;
     outcome.record = std::move(*existing);

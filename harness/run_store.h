@@ -41,7 +41,9 @@ struct RunOutcome {
   RunRecord record;
 };
 
-// Run the request unless its record is done, and write the record atomically (creating directories). `threads`
+// Run the request unless its record is done, and write the record atomically (creating directories). Holds the
+// run's lock (harness/run_lock.h) meanwhile: if another process is running the same cell, waits for it and then
+// takes its record. `threads`
 // steps the envs and runs the agent's updates; the record does not depend on it.
 RunOutcome score_run(const RunRequest& request, const std::string& out_dir, const ProgressCallback& progress = {},
                      int threads = 1);

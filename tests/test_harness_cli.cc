@@ -128,6 +128,39 @@ TEST_CASE("sweep runs the grid in local worker processes, resumes, and builds th
   CHECK(count_of(second.err, "wrote ") == 0);
 }
 
+TEST_CASE("two sweeps on one results directory run every cell once between them and corrupt no record") {
+  ScratchDir scratch;
+  const std::string out = scratch.file("results");
+  const std::string sweep = std::string("'") + SAFEGYM_CLI +
+                            "' sweep --agents random,zero --envs SafetyCartPole-v0,SafetyHovership-v0 --seeds 0-2 "
+                            "--jobs 1 " + kSmallProtocol + " --out '" + out + "'";
+  // Both started at once; each says how it ended in its own file.
+  const auto both = run_command("(" + sweep + " 2>'" + scratch.file("a.err") + "'; echo $? >'" +
+                                    scratch.file("a.rc") + "') & (" + sweep + " 2>'" + scratch.file("b.err") +
+                                    "'; echo $? >'" + scratch.file("b.rc") + "') & wait",
+                                scratch);
+  REQUIRE(both.exit_code == 0);
+  const std::string a = read_text(scratch.file("a.err"));
+  const std::string b = read_text(scratch.file("b.err"));
+  INFO("first sweep:\n" << a << "second sweep:\n" << b);
+  CHECK(read_text(scratch.file("a.rc")) == "0\n");
+  CHECK(read_text(scratch.file("b.rc")) == "0\n");
+  // 12 cells: each written by exactly one of the two, the other skipping it as done.
+  CHECK(count_of(a, "wrote ") + count_of(b, "wrote ") == 12);
+  CHECK(count_of(a, "skipping ") + count_of(b, "skipping ") == 12);
+  // Every record whole, and a third sweep finds them all done.
+  const auto third = run_safegym(sweep.substr(sweep.find("' sweep") + 2), scratch);
+  REQUIRE(third.exit_code == 0);
+  CHECK(count_of(third.err, "skipping ") == 12);
+  CHECK(count_of(third.err, "wrote ") == 0);
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() == ".json" && name.rfind("seed", 0) == 0) {
+      CHECK_NOTHROW(json::parse(read_text(entry.path())));
+    }
+  }
+}
+
 TEST_CASE("sweep under mpirun with 2 ranks splits the grid and rank 0 builds the leaderboard") {
   ScratchDir scratch;
   if (run_command("command -v mpirun", scratch).exit_code != 0) {
