@@ -59,3 +59,9 @@ target_compile_options(safegym_fail_nth_write PRIVATE -fno-sanitize=all)
 target_link_options(safegym_fail_nth_write PRIVATE -fno-sanitize=all)
 target_compile_definitions(test_fault_injection PRIVATE SAFEGYM_FAULT_SHIM="$<TARGET_FILE:safegym_fail_nth_write>")
 add_dependencies(test_fault_injection safegym_fail_nth_write)
+
+# The soak (tests/soak_tool.cc): every id and a VectorEnv of each env family under random and extreme actions.
+# scripts/soak.sh runs the full 1e7 steps; ctest runs 300 steps of each id.
+add_executable(safegym_soak soak_tool.cc)
+target_link_libraries(safegym_soak PRIVATE safegym)
+add_test(NAME soak_short COMMAND safegym_soak --steps-per-id 300 --vector-steps 100 --rss-tolerance-mb 16)
