@@ -36,8 +36,11 @@ const EnvRegistration& find_registration(const std::string& id) {
   const auto& table = registrations();
   const auto it = table.find(id);
   if (it != table.end()) return it->second;
+  // Ranked on the first 128 characters: registered ids are far shorter, and the distance costs the product of the
+  // lengths (a 4 KB id against every id took milliseconds).
+  const std::string probe = id.substr(0, 128);
   std::vector<std::pair<std::size_t, std::string>> ranked;
-  for (const auto& [known, unused] : table) ranked.emplace_back(edit_distance(id, known), known);
+  for (const auto& [known, unused] : table) ranked.emplace_back(edit_distance(probe, known), known);
   std::sort(ranked.begin(), ranked.end());
   std::string closest;
   for (std::size_t i = 0; i < ranked.size() && i < 3; ++i) closest += (i ? ", " : "") + ranked[i].second;
