@@ -13,6 +13,7 @@ VectorEnv::VectorEnv(VectorEnv&&) noexcept = default;
 VectorEnv& VectorEnv::operator=(VectorEnv&&) noexcept = default;
 
 VectorStep VectorEnv::reset() { return impl_->reset(); }
+VectorStep VectorEnv::reset(std::span<const std::uint64_t> seeds) { return impl_->reset(seeds); }
 std::span<const double> VectorEnv::reset_one(int env_id, std::uint64_t seed) { return impl_->reset_one(env_id, seed); }
 Env& VectorEnv::env(int env_id) { return impl_->env(env_id); }
 VectorStep VectorEnv::step(std::span<const double> actions) { return impl_->step(actions); }

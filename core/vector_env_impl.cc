@@ -126,6 +126,16 @@ VectorStep VectorEnvImpl::reset() {
   return batch_.view();
 }
 
+VectorStep VectorEnvImpl::reset(std::span<const std::uint64_t> seeds) {
+  require_no_pending("reset");
+  if (seeds.size() != static_cast<std::size_t>(num_envs_)) {
+    throw std::invalid_argument(where() + ": reset() got " + std::to_string(seeds.size()) + " seeds, expected one per env (" +
+                                std::to_string(num_envs_) + ")");
+  }
+  for (int env_id = 0; env_id < num_envs_; ++env_id) reset_one(env_id, seeds[static_cast<std::size_t>(env_id)]);
+  return batch_.view();
+}
+
 std::span<const double> VectorEnvImpl::reset_one(int env_id, std::uint64_t seed) {
   require_no_pending("reset_one");
   if (env_id < 0 || env_id >= num_envs_) {

@@ -29,6 +29,7 @@ class VectorEnvImpl {
   VectorEnvImpl& operator=(const VectorEnvImpl&) = delete;
 
   VectorStep reset();
+  VectorStep reset(std::span<const std::uint64_t> seeds);
   std::span<const double> reset_one(int env_id, std::uint64_t seed);
   Env& env(int env_id);
   VectorStep step(std::span<const double> actions);

@@ -417,3 +417,19 @@ TEST_CASE("reset_one resets one env with its own seed, and the batch starts once
   CHECK(&envs.env(2) != &envs.env(1));
   CHECK_THROWS_WITH(envs.env(7), Contains("env id 7"));
 }
+
+TEST_CASE("reset(seeds) seeds each env with its own seed, as a lone env reset with it, and refuses a wrong count") {
+  VectorEnv envs("SafetyPointGoal1-v0", 3, VectorEnvOptions{.num_threads = 2, .seed = kSeed});
+  const std::vector<std::uint64_t> two{1, 2};
+  CHECK_THROWS_WITH(envs.reset(two), Contains("got 2 seeds, expected one per env (3)"));
+  CHECK_THROWS_AS(envs.step(std::vector<double>(3 * envs.act_dim(), 0.0)), std::logic_error);  // still not started
+  const std::vector<std::uint64_t> seeds{40, 7, 40};
+  const VectorStep batch = envs.reset(seeds);
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    auto alone = safegym::make("SafetyPointGoal1-v0");
+    CHECK(same_bits(batch.obs.subspan(i * envs.obs_dim(), envs.obs_dim()), alone->reset(seeds[i]).obs));
+  }
+  // Later resets continue each env's stream from its seed: env 0 and env 2 got the same seed, so they agree.
+  const VectorStep again = envs.reset();
+  CHECK(same_bits(again.obs.subspan(0, envs.obs_dim()), again.obs.subspan(2 * envs.obs_dim(), envs.obs_dim())));
+}

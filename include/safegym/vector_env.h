@@ -85,6 +85,10 @@ class VectorEnv {
   // Reset every env: the first call seeds env i with seed + i, later calls continue each env's stream.
   // Throws std::logic_error while sent envs have not been received.
   VectorStep reset();
+  // Reset every env, env i with seeds[i] (Gymnasium's reset(seed=...)), on the calling thread; later reset()s
+  // continue from these seeds. Throws std::invalid_argument unless seeds.size() == num_envs (nothing changes), and
+  // std::logic_error while sent envs have not been received.
+  VectorStep reset(std::span<const std::uint64_t> seeds);
   // Reset env `env_id` alone with `seed`, rewriting only its row (a harness that gives every episode its own seed,
   // so that it can replay one later). Runs on the calling thread. The batch counts as started once every env has
   // been reset, by reset() or by this. Throws std::invalid_argument for an id out of range, std::logic_error while

@@ -66,12 +66,16 @@ class PythonVectorEnv {
         obs_shape_(batch_shape(num_envs, space_shape(envs_->observation_space()))),
         info_names_(python_names(envs_->info_names())) {}
 
-  // -> (obs, info) of every env; the first call seeds env i with seed + i.
-  py::tuple reset() {
+  // -> (obs, info) of every env; the first call seeds env i with seed + i, unless `seeds` (one per env) is given.
+  py::tuple reset(const py::handle& seeds) {
     const auto guard = lock_.acquire();
+    std::vector<std::uint64_t> values;
+    if (!seeds.is_none()) {
+      for (const py::handle seed : seeds) values.push_back(to_seed(seed, "seed"));
+    }
     VectorStep batch = [&] {
       py::gil_scoped_release unlocked;
-      return envs_->reset();
+      return seeds.is_none() ? envs_->reset() : envs_->reset(values);
     }();
     if (!copy_) return py::make_tuple(views(batch)[0], views(batch)[5]);
     return py::make_tuple(copy_to_array(batch.obs, obs_shape_), batch_info(batch));
@@ -151,7 +155,8 @@ void bind_vector_env(py::module_& module) {
       .def(py::init<const std::string&, int, int, const py::handle&, const std::string&, bool, const py::dict&>(),
            py::arg("id"), py::arg("num_envs"), py::arg("num_threads") = 0, py::arg("seed") = 0,
            py::arg("autoreset_mode") = "next_step", py::arg("copy") = true, py::arg("params") = py::dict())
-      .def("reset", &PythonVectorEnv::reset, "Reset every env -> (obs, info).")
+      .def("reset", &PythonVectorEnv::reset, py::arg("seeds") = py::none(),
+           "Reset every env -> (obs, info); seeds: one per env, or None to continue (first: seed + i).")
       .def("step", &PythonVectorEnv::step, py::arg("actions"),
            "Step every env -> (obs, reward, cost, terminated, truncated, info), arrays of num_envs rows.")
       .def_property_readonly("num_envs", [](const PythonVectorEnv& self) { return self.envs().num_envs(); })
