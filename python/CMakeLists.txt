@@ -33,9 +33,20 @@ foreach(file ${SAFEGYM_PYTHON_FILES})
 endforeach()
 
 # One ctest entry per tests/test_*.py, run by pytest against the build tree's package. The determinism tests
-# compare with the `safegym` command's output; no bytecode is written into the source tree.
+# compare with the `safegym` command's output; no bytecode is written into the source tree. The real Gymnasium
+# (../shared/vendor, unmodified) goes on PYTHONPATH when that folder exists, so every test runs against it;
+# python_without_gymnasium runs the API tests without it, as a user without Gymnasium has them.
+set(SAFEGYM_GYMNASIUM_DIR "${PROJECT_SOURCE_DIR}/../shared/vendor/gymnasium-1.4.0" CACHE PATH
+    "The vendored Gymnasium the Python tests import (skipped, saying so, where it is absent)")
 if(SAFEGYM_BUILD_TESTS)
   enable_testing()
+  set(SAFEGYM_TEST_PYTHONPATH ${PROJECT_BINARY_DIR}/python)
+  if(EXISTS ${SAFEGYM_GYMNASIUM_DIR}/gymnasium/__init__.py)
+    set(SAFEGYM_TEST_PYTHONPATH "${SAFEGYM_GYMNASIUM_DIR}:${PROJECT_BINARY_DIR}/python")
+  else()
+    message(STATUS "No vendored Gymnasium at ${SAFEGYM_GYMNASIUM_DIR}: python_test_gymnasium will skip")
+  endif()
+  set(SAFEGYM_TEST_ENVIRONMENT SAFEGYM_CLI=$<TARGET_FILE:safegym_cli> PYTHONDONTWRITEBYTECODE=1)
   file(GLOB SAFEGYM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(test ${SAFEGYM_PYTHON_TESTS})
     get_filename_component(name ${test} NAME_WE)
@@ -43,6 +54,12 @@ if(SAFEGYM_BUILD_TESTS)
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SAFEGYM_CLI=$<TARGET_FILE:safegym_cli>;PYTHONDONTWRITEBYTECODE=1")
+      "PYTHONPATH=${SAFEGYM_TEST_PYTHONPATH};${SAFEGYM_TEST_ENVIRONMENT}")
   endforeach()
+  add_test(NAME python_without_gymnasium
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_api.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_vector_env.py ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_spaces.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_without_gymnasium PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;${SAFEGYM_TEST_ENVIRONMENT}")
 endif()

@@ -21,6 +21,8 @@ packages=(
   libeigen3-dev                # baselines/: the agents' neural networks
   libyaml-cpp-dev              # baselines/configs/: agent hyperparameters
   python3-dev pybind11-dev python3-numpy python3-pytest  # python/: the `import safegym` module and its tests
+  python3-typing-extensions python3-cloudpickle  # python/tests: what the vendored Gymnasium imports
+  python3-venv python3-setuptools python3-pip python3-wheel  # `pip install .` into a venv (python/tests)
   chromium fonts-dejavu-core   # test_leaderboard_browser: the leaderboard page in headless Chromium
   clang libclang-rt-14-dev     # scripts/fuzz.sh: libFuzzer (gcc's ASan, UBSan and TSan come with g++)
 )

@@ -76,8 +76,12 @@ def test_errors():
         envs.step(np.zeros(3, dtype=np.int64))
     with pytest.raises(ValueError, match="env 1 of 2"):
         envs.step(np.array([0, 7]))
-    with pytest.raises(ValueError, match="seed= to the constructor"):
-        envs.reset(seed=1)
+    with pytest.raises(ValueError, match="takes no options"):
+        envs.reset(options={"x": 1})
+    with pytest.raises(ValueError, match="seed must be an integer"):
+        envs.reset(seed=[0, -1])
+    # reset(seed=s) seeds env i with s + i, as a VectorEnv built with seed=s does at its first reset.
+    np.testing.assert_array_equal(envs.reset(seed=9)[0], safegym.VectorEnv("SafetyCartPole-v0", 2, seed=9).reset()[0])
 
 
 def test_copy_false_returns_read_only_views_that_the_next_step_overwrites():
