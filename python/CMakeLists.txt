@@ -22,8 +22,10 @@ target_include_directories(safegym_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(safegym_python PRIVATE safegym safegym_harness)
 # The installed module finds libsafegym in <prefix>/${CMAKE_INSTALL_LIBDIR}.
 file(RELATIVE_PATH SAFEGYM_PYTHON_TO_LIBDIR /${SAFEGYM_PYTHON_INSTALL_DIR}/safegym /${CMAKE_INSTALL_LIBDIR})
+# In the build tree it also looks beside itself first, where `pip install .` (setup.py) puts the libraries.
 set_target_properties(safegym_python PROPERTIES OUTPUT_NAME _safegym
-  LIBRARY_OUTPUT_DIRECTORY ${SAFEGYM_PYTHON_PACKAGE_DIR} INSTALL_RPATH "$ORIGIN/${SAFEGYM_PYTHON_TO_LIBDIR}")
+  LIBRARY_OUTPUT_DIRECTORY ${SAFEGYM_PYTHON_PACKAGE_DIR} INSTALL_RPATH "$ORIGIN/${SAFEGYM_PYTHON_TO_LIBDIR}"
+  BUILD_RPATH "$ORIGIN")
 
 # The Python half next to the extension; configure_file copies again whenever a file changes.
 file(GLOB SAFEGYM_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/safegym/*.py)
