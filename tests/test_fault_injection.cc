@@ -89,7 +89,7 @@ void check_every_fault(const Writer& writer) {
     for (std::string number, kind; lines >> number >> kind;) calls.push_back(kind);
   }
   REQUIRE(!calls.empty());
-  for (const std::string& kind : {"open", "rename"}) {  // writes and closes go through stdio or not, by writer
+  for (const char* kind : {"open", "rename"}) {  // writes and closes go through stdio or not, by writer
     INFO("the clean run makes no " << kind << " call the shim counts");
     CHECK(std::count(calls.begin(), calls.end(), kind) > 0);
   }
