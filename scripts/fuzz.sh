@@ -3,14 +3,17 @@
 # each for SECONDS (default 60) from its committed seed corpus tests/fuzz/corpus/<target>/ (new inputs go to a
 # scratch copy; the committed corpus changes only by hand). Prints per target the executions and the result; a
 # crash, hang (over 10 s on one input), leak or sanitizer report fails the run and leaves the input as
-# BUILD_DIR/findings/<target>/crash-*. Extra arguments: target names to run (default all).
+# BUILD_DIR/findings/<target>/crash-*. Extra arguments: target names to run (default all). RUNS=N stops each target
+# after N executions instead (SECONDS is then the most it may take), for the long run docs/testing.md reports.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
+#   RUNS=1000000 scripts/fuzz.sh 7200
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build-fuzz}"
 seconds="${1:-60}"
 [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "$0: SECONDS must be a positive integer, got '$seconds'" >&2; exit 2; }
 shift || true
+[[ -z "${RUNS:-}" || "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "$0: RUNS must be a positive integer, got '$RUNS'" >&2; exit 2; }
 command -v clang++ >/dev/null || { echo "$0: clang++ is not installed (scripts/setup.sh installs clang)" >&2; exit 1; }
 mkdir -p "$build_dir"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -31,7 +34,10 @@ for target in "${targets[@]}"; do
   rm -rf "$corpus" && mkdir -p "$corpus" "$findings"
   cp "$root/tests/fuzz/corpus/$target/"* "$corpus/"
   log="$build_dir/$target.log"
-  if TMPDIR="$build_dir" "$build_dir/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  limits=(-max_total_time="$seconds")
+  [ -n "${RUNS:-}" ] && limits+=(-runs="$RUNS")
+  begin=$(date +%s)
+  if TMPDIR="$build_dir" "$build_dir/tests/fuzz/$target" "${limits[@]}" -timeout=10 -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" >"$log" 2>&1; then
     result="0 crashes"
   else
@@ -39,6 +45,6 @@ for target in "${targets[@]}"; do
     status=1
   fi
   runs=$(grep -o "stat::number_of_executed_units: *[0-9]*" "$log" | grep -o "[0-9]*$" || echo "?")
-  echo "$target: $runs executions in ${seconds} s, $result"
+  echo "$target: $runs executions in $(($(date +%s) - begin)) s, $result"
 done
 exit $status
