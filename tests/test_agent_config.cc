@@ -130,6 +130,10 @@ TEST_CASE("a config file is merged before the assignments, and a bad file is a c
   CHECK_THROWS_WITH(resolve_config("ppo", scratch.file("latin1.yaml"), {}),
                     Catch::Contains("latin1.yaml: not valid UTF-8 text"));
   CHECK_THROWS_WITH(resolve_config("ppo", "", {"activation=\xff"}), Catch::Contains("not valid UTF-8 text"));
+  // Valid UTF-8 that yaml-cpp decodes as UTF-32 (a value starting "9" and NUL bytes): the fuzzer's long run found
+  // that it escaped as a JSON type_error when the error message printed the value.
+  const std::string nul_value("gamma=9\0\0\0\0\0\0max_grad_norm\0 galramma=1", 38);
+  CHECK_THROWS_WITH(resolve_config("ppo", "", {nul_value}), Catch::Contains("--set gamma: the value does not read as UTF-8"));
   write_text(scratch.file("list_key.yaml"), "[a, b]: 1\n");
   CHECK_THROWS_WITH(resolve_config("ppo", scratch.file("list_key.yaml"), {}), Catch::Contains("invalid YAML"));
   write_text(scratch.file("huge.yaml"), "actor_lr: 1e999\n");

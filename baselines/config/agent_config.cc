@@ -167,11 +167,18 @@ std::pair<std::string, Json> parse_assignment(const std::string& assignment) {
   }
   const std::string key = assignment.substr(0, equals);
   const std::string value = assignment.substr(equals + 1);
+  Json parsed;
   try {
-    return {key, to_json(YAML::Load(value))};
+    parsed = to_json(YAML::Load(value));
   } catch (const YAML::Exception& error) {
     throw std::invalid_argument("'" + assignment + "': the value is not valid YAML (" + error.what() + ")");
   }
+  // UTF-8 text can still decode to a string that is not: yaml-cpp takes text starting with NUL bytes for UTF-16 or
+  // UTF-32 (found by tests/fuzz/fuzz_agent_config's long run).
+  if (!is_utf8(parsed)) {
+    throw std::invalid_argument("--set " + key + ": the value does not read as UTF-8 text (a NUL byte in it?)");
+  }
+  return {key, parsed};
 }
 
 }  // namespace
