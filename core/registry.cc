@@ -36,9 +36,12 @@ const EnvRegistration& find_registration(const std::string& id) {
   const auto& table = registrations();
   const auto it = table.find(id);
   if (it != table.end()) return it->second;
-  // Ranked on the first 128 characters: registered ids are far shorter, and the distance costs the product of the
-  // lengths (a 4 KB id against every id took milliseconds).
-  const std::string probe = id.substr(0, 128);
+  // Ranked on as many characters as the longest registered id has, and 8 more: the distance costs the product of
+  // the lengths (a 4 KB id against every id took milliseconds), and the characters beyond add about the same to
+  // every id's distance.
+  std::size_t longest = 0;
+  for (const auto& [known, unused] : table) longest = std::max(longest, known.size());
+  const std::string probe = id.substr(0, longest + 8);
   std::vector<std::pair<std::size_t, std::string>> ranked;
   for (const auto& [known, unused] : table) ranked.emplace_back(edit_distance(probe, known), known);
   std::sort(ranked.begin(), ranked.end());
