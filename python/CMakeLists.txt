@@ -55,8 +55,10 @@ if(SAFEGYM_BUILD_TESTS)
     add_test(NAME python_${name}
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    # A file whose every test skipped at collection (pytest.importorskip: no Gymnasium) ends with pytest's exit
+    # code 5: ctest reports it skipped, not failed and not passed.
     set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${SAFEGYM_TEST_PYTHONPATH};${SAFEGYM_TEST_ENVIRONMENT}")
+      "PYTHONPATH=${SAFEGYM_TEST_PYTHONPATH};${SAFEGYM_TEST_ENVIRONMENT}" SKIP_RETURN_CODE 5)
   endforeach()
   add_test(NAME python_without_gymnasium
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_api.py
