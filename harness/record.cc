@@ -286,7 +286,7 @@ RunRecord read_record(const std::string& path) {
   Json document;
   try {
     document = Json::parse(content.str());
-  } catch (const Json::parse_error& error) {
+  } catch (const Json::exception& error) {  // parse_error, and out_of_range for a number beyond a double (fuzzing)
     throw std::runtime_error(path + ": not valid JSON (" + error.what() + ")");
   }
   verify_record_checksum(document, path);

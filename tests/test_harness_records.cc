@@ -101,6 +101,10 @@ TEST_CASE("malformed and foreign records are rejected with the file and the fiel
 
   write_text(scratch.file("truncated.json"), R"({"schema_version": 1, "kind": "safegym-r)");
   CHECK_THROWS_WITH(read_record(scratch.file("truncated.json")), Catch::Contains("truncated.json: not valid JSON"));
+  // A number beyond a double is nlohmann's out_of_range, not a parse_error: it escaped read_record until the long
+  // fuzz run (fuzz_record, at 348,617 executions) found it.
+  write_text(scratch.file("huge.json"), R"({"schema_version": 222222222222E222222})");
+  CHECK_THROWS_WITH(read_record(scratch.file("huge.json")), Catch::Contains("huge.json: not valid JSON"));
 }
 
 TEST_CASE("a record carries a checksum: a changed or damaged file is refused, an older record without one is read") {
