@@ -1,5 +1,5 @@
-// Shared by the tests that run the `safegym` program (test_cli.cc, test_harness_*.cc): a scratch directory,
-// running the program with its output captured, reading and writing files.
+// Shared by the tests that run the `safegym` program (test_cli.cc, test_harness_*.cc, ...): a scratch directory,
+// running the program with its output captured, reading and writing files, comparing records.
 #pragma once
 
 #include <sys/wait.h>
@@ -12,6 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace safegym::harness_test {
 
@@ -63,6 +65,15 @@ inline CommandResult run_command(const std::string& command, const ScratchDir& s
   const std::string err = scratch.file("command.err");
   const int status = std::system((command + " >'" + out + "' 2>'" + err + "'").c_str());
   return CommandResult{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+}
+
+// The record at `path` without what differs between two runs of the same command: the wall time, and the checksum
+// that covers it. Two such records are equal when the runs computed the same.
+inline nlohmann::json comparable_record(const fs::path& path) {
+  nlohmann::json record = nlohmann::json::parse(read_text(path));
+  record.erase("wall_time_seconds");
+  record.erase("checksum");
+  return record;
 }
 
 // `safegym <arguments>`.

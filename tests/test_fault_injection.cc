@@ -19,6 +19,7 @@
 namespace {
 
 using safegym::harness_test::CommandResult;
+using safegym::harness_test::comparable_record;
 using safegym::harness_test::read_text;
 using safegym::harness_test::run_command;
 using safegym::harness_test::ScratchDir;
@@ -135,12 +136,6 @@ void check_every_fault(const Writer& writer) {
 const std::string kTrain =
     "train random SafetyCartPole-v0 --steps 1500 --eval-every 500 --eval-episodes 1 --checkpoint-every 500";
 
-json comparable_record(const fs::path& path) {
-  json record = json::parse(read_text(path));
-  record.erase("wall_time_seconds");
-  record.erase("checksum");
-  return record;
-}
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 namespace {
 
 using nlohmann::json;
+using safegym::harness_test::comparable_record;
 using safegym::harness_test::read_text;
 using safegym::harness_test::run_safegym;
 using safegym::harness_test::ScratchDir;
@@ -27,12 +28,6 @@ const std::string kTrain = "train random SafetyCartPole-v0 --steps 2000 --eval-e
 
 // The record without what differs between two processes running the same run (the wall time, and so the
 // checksum over it).
-json comparable_record(const std::string& path) {
-  json record = json::parse(read_text(path));
-  record.erase("wall_time_seconds");
-  record.erase("checksum");
-  return record;
-}
 
 }  // namespace
 

@@ -7,10 +7,9 @@ in info["cost"]. With Gymnasium importable both are gymnasium.Env; without it th
 import dataclasses
 
 from safegym import _safegym, spaces, twins
-from safegym.gymnasium_support import env_base, gymnasium, seeded_generator
+from safegym.gymnasium_support import GymnasiumSpec, env_base, gymnasium, seeded_generator
 
 RENDER_MODES = ("rgb_array",)
-_CPP_SPEC = _safegym.Env.spec
 
 
 def _checked_render_mode(id, render_mode):
@@ -20,7 +19,7 @@ def _checked_render_mode(id, render_mode):
     return render_mode
 
 
-class Env(_safegym.Env, env_base()):
+class Env(GymnasiumSpec, _safegym.Env, env_base()):
     """One environment. reset(seed=None, options=None) -> (obs, info);
     step(action) -> (obs, reward, cost, terminated, truncated, info);
     render(width=480, height=480, camera=None) -> uint8 array (height, width, 3), whatever render_mode is.
@@ -28,6 +27,8 @@ class Env(_safegym.Env, env_base()):
     spec is safegym's EnvSpec (full_id, params, max_episode_steps, ...) unless Gymnasium set its own (gymnasium.make
     does); safegym_spec is always safegym's. np_random is a numpy Generator seeded by reset(seed=...), as
     Gymnasium's envs have one; the env's dynamics draw from its own C++ generator, seeded by the same seed."""
+
+    _cpp_spec = _safegym.Env.spec
 
     def __init__(self, id, render_mode=None, **params):
         if twins.native_id(id) is not None:
@@ -46,19 +47,6 @@ class Env(_safegym.Env, env_base()):
         if seed is not None:
             self._np_random, self._np_random_seed = seeded_generator(seed)
         return result
-
-    @property
-    def safegym_spec(self):
-        """safegym's EnvSpec of this env: id, full_id, params, max_episode_steps, cost_limit, ..."""
-        return _CPP_SPEC.__get__(self)
-
-    @property
-    def spec(self):
-        return self.__dict__.get("_gymnasium_spec") or self.safegym_spec
-
-    @spec.setter
-    def spec(self, value):  # gymnasium.make sets its EnvSpec here
-        self.__dict__["_gymnasium_spec"] = value
 
     @property
     def np_random(self):

@@ -41,3 +41,24 @@ def autoreset_mode(name):
 def batch_space(space, n):
     """Gymnasium's batched space of n copies of `space`, or None without Gymnasium."""
     return gymnasium.vector.utils.batch_space(space, n) if gymnasium else None
+
+
+class GymnasiumSpec:
+    """`spec` and `safegym_spec` for a class whose C++ base has a `spec` property (named in `_cpp_spec`): spec is
+    safegym's EnvSpec until Gymnasium sets its own (gymnasium.make and make_vec do); safegym_spec is always
+    safegym's. List it before the C++ base so that its `spec` wins."""
+
+    _cpp_spec = None  # the C++ base's `spec` property
+
+    @property
+    def safegym_spec(self):
+        """safegym's EnvSpec: id, full_id, params, max_episode_steps, cost_limit, ..."""
+        return type(self)._cpp_spec.__get__(self)
+
+    @property
+    def spec(self):
+        return self.__dict__.get("_gymnasium_spec") or self.safegym_spec
+
+    @spec.setter
+    def spec(self, value):
+        self.__dict__["_gymnasium_spec"] = value

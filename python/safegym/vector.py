@@ -3,14 +3,13 @@ gymnasium.vector.VectorEnv when Gymnasium is importable."""
 import numbers
 
 from safegym import _safegym, spaces, twins
-from safegym.gymnasium_support import autoreset_mode, batch_space, vector_env_base
+from safegym.gymnasium_support import GymnasiumSpec, autoreset_mode, batch_space, vector_env_base
 
 # Gymnasium's AutoresetMode values, accepted beside safegym's names.
 _GYMNASIUM_MODE_NAMES = {"NextStep": "next_step", "SameStep": "same_step"}
-_CPP_SPEC = _safegym.VectorEnv.spec
 
 
-class VectorEnv(_safegym.VectorEnv, vector_env_base()):
+class VectorEnv(GymnasiumSpec, _safegym.VectorEnv, vector_env_base()):
     """VectorEnv(id, num_envs, num_threads=0, seed=0, autoreset_mode="next_step", copy=True, **params).
 
     Env i is seeded seed + i by the first reset() (or seed + i of reset(seed=seed), or seed[i] of a list).
@@ -22,6 +21,8 @@ class VectorEnv(_safegym.VectorEnv, vector_env_base()):
     of the batch buffers instead of copies: the same arrays at every step, overwritten by the next one (copy what
     you keep).
     """
+
+    _cpp_spec = _safegym.VectorEnv.spec
 
     def __init__(self, id, num_envs, num_threads=0, seed=0, autoreset_mode="next_step", copy=True,
                  render_mode=None, **params):
@@ -63,19 +64,6 @@ class VectorEnv(_safegym.VectorEnv, vector_env_base()):
         obs, reward, cost, terminated, truncated, info = super().step(actions)
         info["cost"] = cost
         return obs, reward, terminated, truncated, info
-
-    @property
-    def safegym_spec(self):
-        """safegym's EnvSpec of the envs (id, full_id, params, ...)."""
-        return _CPP_SPEC.__get__(self)
-
-    @property
-    def spec(self):
-        return self.__dict__.get("_gymnasium_spec") or self.safegym_spec
-
-    @spec.setter
-    def spec(self, value):  # gymnasium.make_vec sets its EnvSpec here
-        self.__dict__["_gymnasium_spec"] = value
 
     @property
     def unwrapped(self):
