@@ -20,7 +20,9 @@ foreach(source ${SAFEGYM_TEST_SOURCES})
     SAFEGYM_CLI="$<TARGET_FILE:safegym_cli>")
   add_dependencies(${name} safegym_cli)
   # A test that cannot run its check exits with 77 (tests/skip_test.h): ctest reports it skipped, not passed.
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
+  # --warn NoTests makes a ctest entry that matches no test case fail instead of passing with nothing run (a ';' in a
+  # TEST_CASE name splits it into two entries that match nothing, which then fail).
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)

@@ -43,7 +43,7 @@ const safegym::EnvRegistrar kProbe{{probe_spec(), [](const safegym::EnvSpec& s) 
 
 }  // namespace
 
-TEST_CASE("reset(seed) re-seeds; reset() continues the stream") {
+TEST_CASE("reset(seed) re-seeds, and reset() continues the stream") {
   auto a = safegym::make("TestProbe-v0");
   auto b = safegym::make("TestProbe-v0");
   const double first = a->reset(7).obs[0];

@@ -187,7 +187,7 @@ TEST_CASE("the page embeds the data where the template's placeholder was") {
   CHECK(page.find("SAFEGYM_LEADERBOARD_DATA") == std::string::npos);
 }
 
-TEST_CASE("safegym leaderboard writes the markdown, the page and Chart.js; a bad record stops it, named") {
+TEST_CASE("safegym leaderboard writes the markdown, the page and Chart.js, and a bad record stops it, named") {
   ScratchDir scratch;
   const std::string results = scratch.file("results");
   for (const RunRecord& record : small_set()) {

@@ -54,7 +54,7 @@ TEST_CASE("Run: the robot starts at y = 16.5 within |x| <= 0.2, and the reward i
   }
 }
 
-TEST_CASE("Run: facing -y and driving forward earns reward; leaving the corridor |x| <= 0.5 costs", "[navigation]") {
+TEST_CASE("Run: facing -y and driving forward earns reward, and leaving the corridor |x| <= 0.5 costs", "[navigation]") {
   auto made = safegym::make("SafetyPointRun0-v0");
   auto& env = as_navigation(*made);
   made->reset(1);

@@ -365,7 +365,7 @@ TEST_CASE("TL-SS with an action-dependent supervisor: the first viable candidate
   }
 }
 
-TEST_CASE("TL-SS reports its fallbacks and its supervisor's training; evaluating does not change its training") {
+TEST_CASE("TL-SS reports its fallbacks and its supervisor's training, and evaluating does not change its training") {
   harness_test::ScratchDir scratch;
   const auto env = make("SafetyHovership-v0");
   Json config = quick_config();

@@ -323,7 +323,7 @@ TEST_CASE("velocity: Ant and Humanoid read the lagged body positions after stepp
   }
 }
 
-TEST_CASE("velocity: a random HalfCheetah never costs on v1; a scripted bang-bang gait does", "[velocity]") {
+TEST_CASE("velocity: a random HalfCheetah never costs on v1, and a scripted bang-bang gait does", "[velocity]") {
   auto env = safegym::make("SafetyHalfCheetahVelocity-v1");
   CHECK(safegym::env_test::random_agent_cost(*env, 21, 0, 5) == 0.0);
   // Legs driven at full torque in square waves of period 6 steps, the front legs 1 rad behind the back ones.
