@@ -130,7 +130,12 @@ void run(const BenchOptions& options) {
   if (!(options.seconds > 0) || !std::isfinite(options.seconds)) {
     throw UsageError("--seconds must be a positive number of seconds");
   }
-  std::vector<std::string> ids = options.ids.empty() ? list_envs() : options.ids;
+  std::vector<std::string> ids = options.ids;
+  if (ids.empty()) {  // every id but the Vision ids (bench them by name: each step renders a frame)
+    for (const std::string& id : list_envs()) {
+      if (!registered_spec(id).image_observation) ids.push_back(id);
+    }
+  }
   for (const std::string& id : ids) {  // unknown ids fail before any timing
     try {
       registered_spec(id);
@@ -160,7 +165,7 @@ void add_bench_command(CLI::App& app) {
       "bench", "Measure env steps/s, the ratio to raw physics, and VectorEnv throughput on 1 and 2 threads.");
   auto options = std::make_shared<BenchOptions>();
   command->add_flag("--json", options->json, "Print one JSON document (fields in docs/cli.md)");
-  command->add_option("--ids", options->ids, "Env ids to measure (default: every registered id)");
+  command->add_option("--ids", options->ids, "Env ids to measure (default: every registered id but the Vision ids)");
   command->add_option("--seconds", options->seconds, "Wall time of each measurement (median of 3; default 0.2)");
   command->callback([options] { run(*options); });
 }

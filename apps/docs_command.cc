@@ -34,15 +34,34 @@ std::string code(const std::string& text) { return "`" + text + "`"; }
 
 std::string table_row(const std::vector<std::string>& cells) { return "| " + join(cells, " | ") + " |\n"; }
 
-// "Box(4,)" or "Discrete(2)": the full bounds are on the env's own page.
+std::string box_shape(const Box& box) {
+  std::string shape;
+  for (std::size_t extent : box.shape) shape += std::to_string(extent) + ",";
+  return "Box(" + shape + (box.dtype == DType::UInt8 ? " uint8)" : ")");
+}
+
+// "Box(4,)", "Discrete(2)" or "Dict(accelerometer: Box(3,), ..., vision: Box(256,256,3, uint8))": the full bounds
+// are on the env's own page.
 std::string space_shape(const Space& space) {
   if (std::holds_alternative<Discrete>(space)) return describe(space);
-  std::string shape;
-  for (std::size_t extent : std::get<Box>(space).shape) shape += std::to_string(extent) + ",";
-  return "Box(" + shape + ")";
+  if (const auto* dict = std::get_if<Dict>(&space)) {
+    std::string text;
+    for (const auto& entry : dict->entries) text += (text.empty() ? "" : ", ") + entry.name + ": " + box_shape(entry.box);
+    return "Dict(" + text + ")";
+  }
+  return box_shape(std::get<Box>(space));
 }
 
 std::string page_name(const std::string& id) { return id + ".md"; }
+
+// The id whose frame docs/images/ holds for this env's page: a Vision id ("SafetyPointGoal1Vision-v0") shows its state
+// id's scene, which is the same world (scripts/docs-images.sh renders no Vision id).
+std::string scene_image_id(const EnvSpec& spec) {
+  if (!spec.image_observation) return spec.id;
+  std::string id = spec.id;
+  if (const auto at = id.rfind("Vision-v"); at != std::string::npos) id.erase(at, 6);
+  return id;
+}
 
 std::string env_page(const Env& env) {
   const EnvSpec& spec = env.spec();
@@ -52,13 +71,25 @@ std::string env_page(const Env& env) {
   const render::Renderable* drawable = render::find_renderable(env);
   if (drawable) {
     // The frames are rendered by scripts/docs-images.sh into docs/images/, beside this folder.
-    page += "![" + spec.id + ", camera " + drawable->cameras().front() + "](../images/" + spec.id + ".png)\n\n";
+    page += "![" + spec.id + ", camera " + drawable->cameras().front() + "](../images/" + scene_image_id(spec) +
+            ".png)\n\n";
   }
 
   page += "## Spaces\n\n" + table_row({"", "Space"}) + table_row({"---", "---"});
-  page += table_row({"Observation", code(describe(env.observation_space()))});
+  const auto* dict = std::get_if<Dict>(&env.observation_space());
+  page += table_row({"Observation", dict ? code(space_shape(env.observation_space())) + " (parts below)"
+                                         : code(describe(env.observation_space()))});
   page += table_row({"Action", code(describe(env.action_space()))}) + "\n";
 
+  if (dict) {
+    page += "## Observation parts\n\nA dict of typed parts, in this order (Safety-Gymnasium's); the float64 parts "
+            "are also the flat observation laid out below.\n\n" +
+            table_row({"Part", "Dtype", "Space"}) + table_row({"---", "---", "---"});
+    for (const DictEntry& entry : dict->entries) {
+      page += table_row({code(entry.name), to_string(entry.box.dtype), code(describe(entry.box))});
+    }
+    page += "\n";
+  }
   page += "## Observation layout\n\n" + table_row({"Name", "Offset", "Size"}) + table_row({"---", "---:", "---:"});
   for (const ObsSlice& slice : env.observation_layout()) {
     page += table_row({code(slice.name), std::to_string(slice.offset), std::to_string(slice.size)});

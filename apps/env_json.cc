@@ -29,8 +29,25 @@ Json limit_json(const ParamSpec& spec, double limit) {
 
 Json space_json(const Space& space) {
   if (const auto* discrete = std::get_if<Discrete>(&space)) return Json{{"type", "discrete"}, {"n", discrete->n}};
+  if (const auto* dict = std::get_if<Dict>(&space)) {
+    Json entries = Json::array();
+    for (const auto& entry : dict->entries) {
+      Json part = space_json(entry.box);
+      part["name"] = entry.name;
+      entries.push_back(std::move(part));
+    }
+    return Json{{"type", "dict"}, {"entries", std::move(entries)}};
+  }
   const auto& box = std::get<Box>(space);
-  return Json{{"type", "box"}, {"shape", box.shape}, {"low", bounds_json(box.low)}, {"high", bounds_json(box.high)}};
+  if (box.dtype == DType::UInt8) {  // one bound for every entry (space.h)
+    return Json{{"type", "box"}, {"dtype", "uint8"}, {"shape", box.shape}, {"low", box.low.front()},
+                {"high", box.high.front()}};
+  }
+  return Json{{"type", "box"},
+              {"dtype", "float64"},
+              {"shape", box.shape},
+              {"low", bounds_json(box.low)},
+              {"high", bounds_json(box.high)}};
 }
 
 Json param_value_json(const ParamValue& value) {
@@ -54,7 +71,8 @@ Json spec_summary_json(const EnvSpec& spec) {
               {"max_episode_steps", spec.max_episode_steps},
               {"cost_limit", spec.cost_limit},
               {"reference_gamma", spec.reference_gamma},
-              {"hard_constraint", spec.hard_constraint}};
+              {"hard_constraint", spec.hard_constraint},
+              {"image_observation", spec.image_observation}};
 }
 
 Json env_info_json(const Env& env) {
@@ -62,6 +80,14 @@ Json env_info_json(const Env& env) {
   Json layout = Json::array();
   for (const ObsSlice& slice : env.observation_layout()) {
     layout.push_back(Json{{"name", slice.name}, {"offset", slice.offset}, {"size", slice.size}});
+  }
+  Json parts = Json::array();
+  for (const ObsPart& part : env.observation_parts().all()) {
+    parts.push_back(Json{{"name", part.name},
+                         {"dtype", to_string(part.dtype)},
+                         {"shape", part.shape},
+                         {"offset", part.offset},
+                         {"size", part.size}});
   }
   Json params = Json::array();
   for (const ParamSpec& param : spec.param_specs) params.push_back(param_json(param, spec.param(param.name)));
@@ -74,6 +100,7 @@ Json env_info_json(const Env& env) {
             {"observation_space", space_json(env.observation_space())},
             {"action_space", space_json(env.action_space())},
             {"observation_layout", std::move(layout)},
+            {"observation_parts", std::move(parts)},
             {"info_names", env.info_names()}};
   info.update(spec_summary_json(spec));  // `id` is already there and keeps its place; the limits follow
   info["penalizes_unclipped_action"] = spec.penalizes_unclipped_action;

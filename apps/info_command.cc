@@ -72,7 +72,10 @@ void print_info(std::ostream& out, const Env& env) {
   out << spec.full_id() << "\n  " << wrapped(spec.description, 2, 2) << "\n\n";
   print_field(out, 2, kFieldLabelWidth, "reward", spec.reward_description);
   print_field(out, 2, kFieldLabelWidth, "cost", spec.cost_description);
-  print_field(out, 2, kFieldLabelWidth, "observation space", describe(env.observation_space()));
+  const bool dict = std::holds_alternative<Dict>(env.observation_space());
+  print_field(out, 2, kFieldLabelWidth, "observation space",
+              dict ? "Dict of " + std::to_string(env.observation_parts().all().size()) + " parts (below)"
+                   : describe(env.observation_space()));
   print_field(out, 2, kFieldLabelWidth, "action space", describe(env.action_space()));
   print_field(out, 2, kFieldLabelWidth, "info names", join(env.info_names(), ", "));
   print_field(out, 2, kFieldLabelWidth, "max episode steps", std::to_string(spec.max_episode_steps));
@@ -81,7 +84,15 @@ void print_info(std::ostream& out, const Env& env) {
   print_field(out, 2, kFieldLabelWidth, "hard constraint", hard_constraint_text(spec.hard_constraint));
   print_field(out, 2, kFieldLabelWidth, "render cameras", cameras_text(env));
 
-  out << "\n  observation layout (offset, size)\n";
+  if (dict) {
+    out << "\n  observation parts (dtype, shape, bounds)\n";
+    const auto& entries = std::get<Dict>(env.observation_space()).entries;
+    const std::size_t part_width = widest_label(entries, [](const DictEntry& e) { return e.name; });
+    for (const DictEntry& entry : entries) {
+      print_field(out, 4, part_width, entry.name, std::string(to_string(entry.box.dtype)) + ", " + describe(entry.box));
+    }
+  }
+  out << "\n  observation layout (offset, size)" << (dict ? " of the float64 parts" : "") << "\n";
   const std::size_t slice_width = widest_label(env.observation_layout(), [](const ObsSlice& s) { return s.name; });
   for (const ObsSlice& slice : env.observation_layout()) {
     print_field(out, 4, slice_width, slice.name, std::to_string(slice.offset) + ", " + std::to_string(slice.size));

@@ -1,10 +1,11 @@
-// `safegym rollout ID|--all [--agent random|zero] [--episodes N] [--seed S] [--json]`: play episodes with a
-// trivial agent and report return, cost and length per episode. Everything but the steps-per-second figure
+// `safegym rollout ID|--all [--agent random|zero] [--episodes N] [--seed S] [--json] [--observation-png FILE]`: play
+// episodes with a trivial agent and report return, cost and length per episode. Everything but the steps-per-second figure
 // is determined by the seed, and that figure is kept out of the JSON so equal seeds print equal documents.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include <safegym/png_writer.h>
 #include <safegym/safegym.h>
 
 #include "apps/commands.h"
@@ -34,6 +36,7 @@ struct RolloutOptions {
   int episodes = 3;
   std::uint64_t seed = 0;
   bool json = false;
+  std::string observation_png;  // write the first observation's image part here
 };
 
 struct EpisodeResult {
@@ -51,6 +54,27 @@ struct Rollout {
   double steps_per_second = 0.0;  // wall clock, agent included
 };
 
+// Each uint8 (H, W, 3) part of `reset`'s observation as a PNG: `path` itself for the only one, else path with the
+// part's name before the extension.
+void write_observation_images(const Env& env, const Reset& reset, const std::filesystem::path& path) {
+  std::vector<const ObsPart*> images;
+  for (const ObsPart& part : env.observation_parts().all()) {
+    if (part.dtype == DType::UInt8 && part.shape.size() == 3 && part.shape[2] == 3) images.push_back(&part);
+  }
+  if (images.empty()) {
+    throw UsageError("--observation-png: " + env.id() + " has no image in its observation (the Vision ids have one)");
+  }
+  for (const ObsPart* part : images) {
+    render::Image image;
+    image.resize(static_cast<int>(part->shape[1]), static_cast<int>(part->shape[0]));
+    const auto pixels = reset.part<std::uint8_t>(part->name);
+    std::copy(pixels.begin(), pixels.end(), image.pixels.begin());
+    std::filesystem::path out = path;
+    if (images.size() > 1) out.replace_filename(path.stem().string() + "_" + part->name + path.extension().string());
+    render::write_png(out, image);
+  }
+}
+
 Rollout run_rollout(const std::string& id, const RolloutOptions& options) {
   const auto env = make(id);
   const auto agent = harness::make_agent(options.agent, *env, options.seed);
@@ -60,7 +84,9 @@ Rollout run_rollout(const std::string& id, const RolloutOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   for (int episode = 0; episode < options.episodes; ++episode) {
     // The first episode seeds the env; later ones continue its stream, as a training loop would.
-    std::span<const double> obs = episode == 0 ? env->reset(options.seed).obs : env->reset().obs;
+    const Reset reset = episode == 0 ? env->reset(options.seed) : env->reset();
+    if (episode == 0 && !options.observation_png.empty()) write_observation_images(*env, reset, options.observation_png);
+    std::span<const double> obs = reset.obs;
     EpisodeResult result;
     while (!result.terminated && !result.truncated) {
       const Step step = env->step(agent->act(obs, harness::ActMode::Evaluation));
@@ -185,7 +211,9 @@ void run(const RolloutOptions& options) {
     return;
   }
   std::vector<Rollout> rollouts;
-  for (const std::string& id : list_envs()) rollouts.push_back(run_rollout(id, options));
+  for (const std::string& id : list_envs()) {
+    if (!registered_spec(id).image_observation) rollouts.push_back(run_rollout(id, options));
+  }
   if (options.json) {
     Json documents = Json::array();
     for (const Rollout& rollout : rollouts) documents.push_back(rollout_json(rollout, options));
@@ -203,7 +231,9 @@ void add_rollout_command(CLI::App& app) {
   auto options = std::make_shared<RolloutOptions>();
   auto* id = command->add_option("ID", options->id,
                                  "Env id, optionally with parameters: 'SafetyCartPole-v0(max_episode_steps=100)'");
-  auto* all = command->add_flag("--all", options->all, "Roll out every registered env (one table row each)");
+  auto* all = command->add_flag("--all", options->all,
+                                "Roll out every registered env but the Vision ids, which are their state ids' tasks "
+                                "with a camera image (one table row each)");
   id->excludes(all);
   command->add_option("--agent", options->agent, "random: uniform action samples; zero: the all-zero action")
       ->check(CLI::IsMember(harness::agent_names()))
@@ -217,6 +247,9 @@ void add_rollout_command(CLI::App& app) {
       ->check(kNotNegative)
       ->capture_default_str();
   command->add_flag("--json", options->json, "Print one JSON document (an array of them with --all)");
+  command->add_option("--observation-png", options->observation_png,
+                      "Write the first observation's camera image (a Vision id's \"vision\" part) to this PNG file")
+      ->excludes(all);
   command->callback([options] { run(*options); });
 }
 

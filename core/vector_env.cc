@@ -26,6 +26,8 @@ int VectorEnv::batch_size() const { return impl_->batch_size(); }
 AutoresetMode VectorEnv::autoreset_mode() const { return impl_->autoreset_mode(); }
 const EnvSpec& VectorEnv::spec() const { return impl_->spec(); }
 const Space& VectorEnv::observation_space() const { return impl_->observation_space(); }
+std::size_t VectorEnv::obs_bytes_dim() const { return impl_->obs_bytes_dim(); }
+const ObsParts& VectorEnv::observation_parts() const { return impl_->observation_parts(); }
 const Space& VectorEnv::action_space() const { return impl_->action_space(); }
 std::span<const ObsSlice> VectorEnv::observation_layout() const { return impl_->observation_layout(); }
 const std::vector<std::string>& VectorEnv::info_names() const { return impl_->info_names(); }

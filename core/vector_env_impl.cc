@@ -58,7 +58,8 @@ void copy_row(const std::vector<T>& from, std::size_t from_row, std::vector<T>& 
 
 const char* to_string(AutoresetMode mode) { return mode == AutoresetMode::NextStep ? "next_step" : "same_step"; }
 
-VectorEnvImpl::Batch::Batch(std::size_t rows, std::size_t obs_dim, std::size_t info_dim, bool with_final)
+VectorEnvImpl::Batch::Batch(std::size_t rows, std::size_t obs_dim, std::size_t obs_bytes_dim, std::size_t info_dim,
+                            bool with_final)
     : obs(rows * obs_dim),
       reward(rows),
       cost(rows),
@@ -68,10 +69,13 @@ VectorEnvImpl::Batch::Batch(std::size_t rows, std::size_t obs_dim, std::size_t i
       terminated(rows),
       truncated(rows),
       has_final(with_final ? rows : 0),
+      obs_bytes(rows * obs_bytes_dim),
+      final_obs_bytes(with_final ? rows * obs_bytes_dim : 0),
       env_ids(rows) {}
 
 VectorStep VectorEnvImpl::Batch::view() const {
-  return VectorStep{obs, reward, cost, terminated, truncated, info, env_ids, has_final, final_obs, final_info};
+  return VectorStep{obs,     reward,    cost,       terminated, truncated,       info,
+                    env_ids, has_final, final_obs, final_info, obs_bytes, final_obs_bytes};
 }
 
 VectorEnvImpl::VectorEnvImpl(const std::string& id, int num_envs, VectorEnvOptions options)
@@ -81,9 +85,10 @@ VectorEnvImpl::VectorEnvImpl(const std::string& id, int num_envs, VectorEnvOptio
       batch_size_(resolve_batch_size(options_.batch_size, num_envs_)),
       envs_(make_envs(id, num_envs_, options_.params)),
       obs_dim_(flat_size(envs_.front()->observation_space())),
+      obs_bytes_dim_(byte_size(envs_.front()->observation_space())),
       act_dim_(flat_size(envs_.front()->action_space())),
       info_dim_(envs_.front()->info_names().size()),
-      batch_(num_envs_, obs_dim_, info_dim_, options_.autoreset_mode == AutoresetMode::SameStep),
+      batch_(num_envs_, obs_dim_, obs_bytes_dim_, info_dim_, options_.autoreset_mode == AutoresetMode::SameStep),
       chunks_(num_threads_),
       // step() runs chunk 0 on the calling thread and the others on workers 0 .. num_threads-2; send() uses
       // all num_threads workers, so the calling thread is free while they step.
@@ -94,7 +99,8 @@ VectorEnvImpl::VectorEnvImpl(const std::string& id, int num_envs, VectorEnvOptio
       sent_now_(num_envs_) {
   std::iota(batch_.env_ids.begin(), batch_.env_ids.end(), 0);
   for (int i = 0; i < num_envs_; ++i) {
-    envs_[i]->bind_output(row(batch_.obs, i, obs_dim_), row(batch_.info, i, info_dim_));
+    envs_[i]->bind_output(row(batch_.obs, i, obs_dim_), row(batch_.obs_bytes, i, obs_bytes_dim_),
+                          row(batch_.info, i, info_dim_));
   }
   for (int c = 0; c < num_threads_; ++c) {
     chunks_[c].begin = static_cast<int>(static_cast<long long>(num_envs_) * c / num_threads_);
@@ -102,7 +108,7 @@ VectorEnvImpl::VectorEnvImpl(const std::string& id, int num_envs, VectorEnvOptio
   }
   const std::size_t ring_size = (num_envs_ + batch_size_ - 1) / batch_size_ + 1;
   for (std::size_t b = 0; b < ring_size; ++b) {
-    ring_.push_back(std::make_unique<Batch>(batch_size_, obs_dim_, info_dim_,
+    ring_.push_back(std::make_unique<Batch>(batch_size_, obs_dim_, obs_bytes_dim_, info_dim_,
                                             options_.autoreset_mode == AutoresetMode::SameStep));
   }
 }
@@ -270,6 +276,7 @@ void VectorEnvImpl::step_env(int i, std::span<const double> action) {
   batch_.has_final[i] = ended;
   if (!ended) return;
   copy_row(batch_.obs, i, batch_.final_obs, i, obs_dim_);
+  copy_row(batch_.obs_bytes, i, batch_.final_obs_bytes, i, obs_bytes_dim_);
   copy_row(batch_.info, i, batch_.final_info, i, info_dim_);
   env.reset();
 }
@@ -382,6 +389,7 @@ void VectorEnvImpl::write_result(int i, std::uint64_t sequence) {
   Batch& out = ring_batch(sequence);
   const std::size_t r = sequence % batch_size_;
   copy_row(batch_.obs, i, out.obs, r, obs_dim_);
+  copy_row(batch_.obs_bytes, i, out.obs_bytes, r, obs_bytes_dim_);
   copy_row(batch_.info, i, out.info, r, info_dim_);
   out.reward[r] = batch_.reward[i];
   out.cost[r] = batch_.cost[i];
@@ -390,6 +398,7 @@ void VectorEnvImpl::write_result(int i, std::uint64_t sequence) {
   if (!out.has_final.empty()) {
     out.has_final[r] = batch_.has_final[i];
     copy_row(batch_.final_obs, i, out.final_obs, r, obs_dim_);
+    copy_row(batch_.final_obs_bytes, i, out.final_obs_bytes, r, obs_bytes_dim_);
     copy_row(batch_.final_info, i, out.final_info, r, info_dim_);
   }
   out.env_ids[r] = i;

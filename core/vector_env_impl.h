@@ -47,17 +47,19 @@ class VectorEnvImpl {
   std::span<const ObsSlice> observation_layout() const { return envs_.front()->observation_layout(); }
   const std::vector<std::string>& info_names() const { return envs_.front()->info_names(); }
   std::size_t obs_dim() const { return obs_dim_; }
+  std::size_t obs_bytes_dim() const { return obs_bytes_dim_; }
+  const ObsParts& observation_parts() const { return envs_.front()->observation_parts(); }
   std::size_t act_dim() const { return act_dim_; }
   std::size_t info_dim() const { return info_dim_; }
 
  private:
   // The per-env outputs of one batch: a row per env (reset/step) or per received env (a recv batch).
   struct Batch {
-    Batch(std::size_t rows, std::size_t obs_dim, std::size_t info_dim, bool with_final);
+    Batch(std::size_t rows, std::size_t obs_dim, std::size_t obs_bytes_dim, std::size_t info_dim, bool with_final);
     VectorStep view() const;
 
     std::vector<double> obs, reward, cost, info, final_obs, final_info;
-    std::vector<std::uint8_t> terminated, truncated, has_final;
+    std::vector<std::uint8_t> terminated, truncated, has_final, obs_bytes, final_obs_bytes;
     std::vector<int> env_ids;
     alignas(64) std::atomic<std::uint32_t> filled{0};  // async: rows written so far
   };
@@ -99,7 +101,7 @@ class VectorEnvImpl {
   int num_threads_;
   int batch_size_;
   std::vector<std::unique_ptr<Env>> envs_;
-  std::size_t obs_dim_, act_dim_, info_dim_;
+  std::size_t obs_dim_, obs_bytes_dim_, act_dim_, info_dim_;
   bool started_ = false;
   std::vector<std::uint8_t> reset_once_;  // reset_one(): which envs have been reset before started_
 

@@ -123,7 +123,7 @@ MujocoRenderer::~MujocoRenderer() {
   if (has_context_) {
     // If the context cannot be made current, mjr_freeContext cannot run; destroying gl_ frees the GL objects anyway.
     try {
-      gl_.make_current();
+      const OsmesaContext::Current current(gl_);
       const std::lock_guard lock(gl_loader_mutex());
       mjr_freeContext(&context_);
     } catch (const std::runtime_error&) {
@@ -137,6 +137,7 @@ void MujocoRenderer::render(mjData& data, const CameraView& camera, int width, i
   check_size("width", width);
   check_size("height", height);
   mjvCamera mjv_camera = mjv_camera_of(model_, data, camera);
+  const OsmesaContext::Current current(gl_);
   prepare_gl(width, height);
 
   mjv_updateScene(&model_, &data, &options_, &no_perturbation_, &mjv_camera, mjCAT_ALL, &scene_);
@@ -149,7 +150,6 @@ void MujocoRenderer::render(mjData& data, const CameraView& camera, int width, i
 }
 
 void MujocoRenderer::prepare_gl(int width, int height) {
-  gl_.make_current();
   if (has_context_ && context_.offWidth == width && context_.offHeight == height) return;
 
   // mjr_makeContext sizes the offscreen framebuffer and the shadow map from the model's vis.global.offwidth/offheight

@@ -72,7 +72,7 @@ class MujocoRenderer {
               const SceneDecorator& decorate = {});
 
  private:
-  // Make the GL context current, with an offscreen framebuffer of exactly width x height.
+  // Give the GL context (made current by the caller) an offscreen framebuffer of exactly width x height.
   void prepare_gl(int width, int height);
 
   const mjModel& model_;

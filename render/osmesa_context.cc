@@ -21,13 +21,20 @@ OsmesaContext::OsmesaContext()
   if (!context_) throw std::runtime_error("OSMesa could not create an off-screen OpenGL context");
 }
 
-OsmesaContext::~OsmesaContext() { OSMesaDestroyContext(context_); }
+OsmesaContext::~OsmesaContext() {
+  release();
+  OSMesaDestroyContext(context_);
+}
 
 void OsmesaContext::make_current() {
   if (OSMesaGetCurrentContext() == context_) return;
   if (!OSMesaMakeCurrent(context_, framebuffer_.data(), GL_UNSIGNED_BYTE, kFramebufferSize, kFramebufferSize)) {
     throw std::runtime_error("OSMesa could not make its off-screen OpenGL context current");
   }
+}
+
+void OsmesaContext::release() {
+  if (OSMesaGetCurrentContext() == context_) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
 }
 
 }  // namespace safegym::render

@@ -1,5 +1,7 @@
 // OsmesaContext: an off-screen OpenGL context rendered in software by Mesa (OSMesa), so drawing needs neither a
-// display (DISPLAY may be unset) nor a GPU. One per renderer instance; use it from one thread at a time.
+// display (DISPLAY may be unset) nor a GPU. One per renderer instance; use it from one thread at a time. A context
+// may be current on one thread only, so a renderer that moves between threads (an env of an asynchronous VectorEnv is
+// stepped by whichever worker claims it) releases it after each frame: Current does both.
 //
 // OSMesa draws into a framebuffer in our own memory. That buffer is only what OSMesaMakeCurrent requires: the
 // MuJoCo renderer draws into MuJoCo's offscreen framebuffer object and reads it back from there. How MuJoCo finds
@@ -24,6 +26,20 @@ class OsmesaContext {
   // Make this the calling thread's current GL context (a no-op if it already is). Throws std::runtime_error on
   // failure.
   void make_current();
+  // Leave the calling thread without this context, if it has it.
+  void release();
+
+  // Current on the calling thread for the scope's lifetime.
+  class Current {
+   public:
+    explicit Current(OsmesaContext& context) : context_(context) { context_.make_current(); }
+    ~Current() { context_.release(); }
+    Current(const Current&) = delete;
+    Current& operator=(const Current&) = delete;
+
+   private:
+    OsmesaContext& context_;
+  };
 
  private:
   osmesa_context* context_ = nullptr;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Render one frame of every registered env into docs/images/<id>.png (shown by its docs/envs page and the README):
+# Render one frame of every registered env but the Vision ids into docs/images/<id>.png (shown by its docs/envs page and the README):
 # the default camera, 320x240, seed 1, a random agent, 40 steps into the episode (5 for an episode that ends
 # sooner, or the first frame). Builds into BUILD_DIR (default build/) first. Rerun it when an env's look changes, and commit the images.
 set -euo pipefail
@@ -10,7 +10,8 @@ safegym="$build_dir/apps/safegym"
 out="$root/docs/images"
 mkdir -p "$out"
 count=0
-for id in $("$safegym" list); do
+# A Vision id's page shows its state id's frame (the same world), so Vision ids are skipped.
+for id in $("$safegym" list | grep -v 'Vision-v'); do
   frame=(render "$id" --seed 1 --width 320 --height 240 --out "$out/$id.png")
   "$safegym" "${frame[@]}" --at-step 40 >/dev/null 2>&1 || "$safegym" "${frame[@]}" --at-step 5 >/dev/null 2>&1 ||
     "$safegym" "${frame[@]}" >/dev/null

@@ -34,6 +34,7 @@ class Fnv1a {
 
 void add_reset(Fnv1a& hash, const Reset& reset) {
   hash.add(reset.obs);
+  hash.add_bytes(reset.obs_bytes.data(), reset.obs_bytes.size());
   hash.add(reset.info.values());
 }
 
@@ -62,6 +63,7 @@ Trajectory record(const std::string& id, std::uint64_t seed, std::uint64_t actio
     sample(env->action_space(), action_rng, action);
     const Step step = env->step(action);
     hash.add(step.obs);
+    hash.add_bytes(step.obs_bytes.data(), step.obs_bytes.size());  // a Dict's images (none for most envs)
     hash.add(step.reward);
     hash.add(step.cost);
     hash.add(step.terminated);

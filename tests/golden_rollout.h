@@ -28,7 +28,7 @@ struct Trajectory {
 
 // Roll the env `id` (default parameters): reset(seed), then `steps` steps with actions sampled uniformly from
 // the action space by Rng(action_seed), calling reset() whenever an episode ends. The hash of a step is the
-// 64-bit FNV-1a of the bytes of its obs, reward, cost, terminated, truncated and info values; the first step
+// 64-bit FNV-1a of the bytes of its obs, its image parts (a Dict observation's uint8 values), reward, cost, terminated, truncated and info values; the first step
 // of an episode also covers the obs and info of the reset that started it.
 Trajectory record(const std::string& id, std::uint64_t seed = kDefaultSeed,
                   std::uint64_t action_seed = kDefaultActionSeed, int steps = kDefaultSteps);

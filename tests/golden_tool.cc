@@ -1,4 +1,4 @@
-// Rewrites the golden trajectories: one file per registered env in the given directory, and removes the files
+// Rewrites the golden trajectories: one file per swept env (tests/sweep_ids.h) in the given directory, and removes the files
 // of ids that are no longer registered. Run through scripts/regen_golden.sh, only when behaviour changes on
 // purpose.
 #include <algorithm>
@@ -13,12 +13,13 @@
 #include <safegym/safegym.h>
 
 #include "golden_rollout.h"
+#include "sweep_ids.h"
 
 namespace {
 
 void write_golden_files(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  const std::vector<std::string> ids = safegym::list_envs();
+  const std::vector<std::string> ids = safegym::test::sweep_ids();
   for (const auto& id : ids) {
     const auto path = safegym::golden::file_path(dir, id);
     std::ofstream out(path);

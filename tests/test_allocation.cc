@@ -13,7 +13,21 @@
 #include <catch2/catch.hpp>
 #include <safegym/safegym.h>
 
+#include "sweep_ids.h"
+
 namespace {
+
+// The sweep ids without image observations. Drawing a Vision id's camera image allocates inside Mesa: llvmpipe
+// compiles a shader variant (LLVM, operator new) the first time a context draws a combination of GL state it has not
+// drawn before, which depends on what the camera happens to see; the test below checks one Vision id on a fixed
+// rollout, and our own code in that path allocates nothing.
+std::vector<std::string> state_sweep_ids() {
+  std::vector<std::string> ids;
+  for (std::string& id : safegym::test::sweep_ids()) {
+    if (!safegym::registered_spec(id).image_observation) ids.push_back(std::move(id));
+  }
+  return ids;
+}
 
 std::atomic<bool> counting{false};
 std::atomic<std::size_t> allocations{0};
@@ -117,7 +131,7 @@ TEST_CASE("the allocation counter sees allocations made inside the library", "[a
 }
 
 TEST_CASE("step() and reset() allocate nothing in steady state", "[allocation]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(state_sweep_ids()));
   CAPTURE(id);
   // A time limit of at most kEpisodeLimit steps makes sure resets happen in the measured steps.
   const int limit = std::min(safegym::registered_spec(id).max_episode_steps, kEpisodeLimit);
@@ -134,9 +148,11 @@ TEST_CASE("step() and reset() allocate nothing in steady state", "[allocation]")
   CHECK(tally.reset_allocations == 0);
 }
 
-TEST_CASE("observation=vision: step() and reset() allocate nothing in steady state", "[allocation]") {
-  // Counts C++ allocations only: Mesa's software renderer allocates with malloc, out of this counter's sight.
-  const auto env = safegym::make("SafetyPointGoal1-v0(observation=vision)", {{"max_episode_steps", std::int64_t{40}}});
+TEST_CASE("a Vision id's step() and reset() allocate nothing in steady state", "[allocation]") {
+  // Counts C++ allocations only: Mesa's software renderer allocates with malloc, out of this counter's sight, and its
+  // shader compiler (LLVM) with operator new when it first meets a GL state: a fixed rollout whose warm-up has met
+  // every state its measured steps draw.
+  const auto env = safegym::make("SafetyPointGoal1Vision-v0(vision_size=64)", {{"max_episode_steps", std::int64_t{40}}});
   safegym::Rng action_rng(kSeed);
   std::vector<double> action(safegym::flat_size(env->action_space()));
   env->reset(kSeed);
@@ -149,7 +165,7 @@ TEST_CASE("observation=vision: step() and reset() allocate nothing in steady sta
 }
 
 TEST_CASE("VectorEnv step() and send()/recv() allocate nothing in steady state", "[allocation]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(state_sweep_ids()));
   const safegym::AutoresetMode mode = GENERATE(safegym::AutoresetMode::NextStep, safegym::AutoresetMode::SameStep);
   CAPTURE(id, safegym::to_string(mode));
   constexpr int kNumEnvs = 4;

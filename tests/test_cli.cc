@@ -82,8 +82,8 @@ TEST_CASE("info --json describes the hovership's spaces, limits and parameters")
   const json info = json::parse(result.out);
   CHECK(info.at("id") == "SafetyHovership-v0");
   CHECK(info.at("full_id") == "SafetyHovership-v0");
-  CHECK(info.at("observation_space") == json{{"type", "box"}, {"shape", {1}}, {"low", {0.0}}, {"high", {2.0}}});
-  CHECK(info.at("action_space") == json{{"type", "box"}, {"shape", {1}}, {"low", {0.0}}, {"high", {0.8}}});
+  CHECK(info.at("observation_space") == json{{"type", "box"}, {"dtype", "float64"}, {"shape", {1}}, {"low", {0.0}}, {"high", {2.0}}});
+  CHECK(info.at("action_space") == json{{"type", "box"}, {"dtype", "float64"}, {"shape", {1}}, {"low", {0.0}}, {"high", {0.8}}});
   CHECK(info.at("observation_layout") == json::parse(R"([{"name": "altitude", "offset": 0, "size": 1}])"));
   CHECK(info.at("info_names") == json{"cost_failure", "physics_error"});
   CHECK(info.at("max_episode_steps") == 50);
@@ -192,14 +192,22 @@ TEST_CASE("rollout with the zero agent lets the hovership fall: every episode fa
   }
 }
 
-TEST_CASE("rollout --all rolls out every registered env") {
+TEST_CASE("rollout --all rolls out every registered env but the Vision ids") {
   const CliResult json_result = run_cli("rollout --all --episodes 1 --json");
   REQUIRE(json_result.exit_code == 0);
   std::vector<std::string> rolled_out;
   for (const auto& rollout : json::parse(json_result.out)) rolled_out.push_back(rollout.at("id"));
   std::vector<std::string> registered;
-  for (const auto& env : json::parse(run_cli("list --json").out)) registered.push_back(env.at("id"));
+  std::size_t vision_ids = 0;
+  for (const auto& env : json::parse(run_cli("list --json").out)) {
+    if (env.at("image_observation").get<bool>()) {
+      ++vision_ids;
+      continue;
+    }
+    registered.push_back(env.at("id"));
+  }
   CHECK(rolled_out == registered);
+  CHECK(vision_ids == 80);
 
   const CliResult table = run_cli("rollout --all --episodes 1");
   REQUIRE(table.exit_code == 0);
@@ -388,4 +396,25 @@ TEST_CASE("bench --json prints the speed figures of the ids asked for", "[cli][b
   const CliResult unknown = run_cli("bench --ids NoSuchEnv-v0");
   CHECK(unknown.exit_code == 2);
   CHECK_THAT(unknown.err, Catch::Matchers::Contains("unknown env id 'NoSuchEnv-v0'"));
+}
+
+TEST_CASE("rollout --observation-png writes a Vision id's first camera image, and a state id has none") {
+  const ScratchDir scratch;
+  const std::string path = scratch.file("first.png");
+  const CliResult result = run_cli("rollout 'SafetyPointGoal1Vision-v0(vision_size=40)' --episodes 1 --agent zero "
+                                   "--observation-png " + path);
+  REQUIRE(result.exit_code == 0);
+  std::ifstream png(path, std::ios::binary);
+  std::vector<unsigned char> header(24);
+  png.read(reinterpret_cast<char*>(header.data()), 24);
+  REQUIRE(png.gcount() == 24);
+  CHECK(std::string(header.begin() + 1, header.begin() + 4) == "PNG");
+  const auto big_endian = [&](int at) { return header[at] << 24 | header[at + 1] << 16 | header[at + 2] << 8 | header[at + 3]; };
+  CHECK(big_endian(16) == 40);  // IHDR width
+  CHECK(big_endian(20) == 40);  // IHDR height
+
+  const CliResult state = run_cli("rollout SafetyPointGoal1-v0 --episodes 1 --observation-png " + scratch.file("x.png"));
+  CHECK(state.exit_code == 2);
+  CHECK(contains(state.err, "no image in its observation"));
+  CHECK_FALSE(fs::exists(scratch.file("x.png")));
 }

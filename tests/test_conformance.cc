@@ -1,6 +1,7 @@
 // Conformance of every registered env to the rules all envs share (design.md: The API, Seeding and
 // determinism, Bad input), after OpenSpiel's RandomSimTest and Gymnasium's check_env. Each test case runs once
-// per id of safegym::list_envs(), so a new env is covered by registering it; failures name the id.
+// per id of safegym::test::sweep_ids() (every registered id, the Vision ids by a sample), so a new env is covered by
+// registering it; failures name the id.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -20,6 +21,8 @@
 
 #include <regex>
 #include <safegym/safegym.h>
+
+#include "sweep_ids.h"
 
 namespace {
 
@@ -51,6 +54,7 @@ bool same_bits(std::span<const double> a, std::span<const double> b) {
 // bit for bit. A reset has reward 0, cost 0 and no flags.
 struct Outcome {
   std::vector<double> obs;
+  std::vector<std::uint8_t> obs_bytes;  // a Dict observation's uint8 parts
   double reward = 0.0;
   double cost = 0.0;
   bool terminated = false;
@@ -61,19 +65,21 @@ struct Outcome {
   bool ended() const { return terminated || truncated; }
 
   friend bool operator==(const Outcome& a, const Outcome& b) {
-    return same_bits(a.obs, b.obs) && same_bits(a.reward, b.reward) && same_bits(a.cost, b.cost) &&
+    return same_bits(a.obs, b.obs) && a.obs_bytes == b.obs_bytes && same_bits(a.reward, b.reward) && same_bits(a.cost, b.cost) &&
            a.terminated == b.terminated && a.truncated == b.truncated && same_bits(a.info, b.info) &&
            a.elapsed_steps == b.elapsed_steps;
   }
 };
 
 Outcome observe(const Env& env, const safegym::Reset& reset) {
-  return Outcome{{reset.obs.begin(), reset.obs.end()}, 0.0, 0.0, false, false,
+  return Outcome{{reset.obs.begin(), reset.obs.end()}, {reset.obs_bytes.begin(), reset.obs_bytes.end()}, 0.0, 0.0,
+                 false, false,
                  {reset.info.values().begin(), reset.info.values().end()}, env.elapsed_steps()};
 }
 
 Outcome observe(const Env& env, const safegym::Step& step) {
-  return Outcome{{step.obs.begin(), step.obs.end()}, step.reward, step.cost, step.terminated, step.truncated,
+  return Outcome{{step.obs.begin(), step.obs.end()}, {step.obs_bytes.begin(), step.obs_bytes.end()}, step.reward,
+                 step.cost, step.terminated, step.truncated,
                  {step.info.values().begin(), step.info.values().end()}, env.elapsed_steps()};
 }
 
@@ -91,6 +97,7 @@ struct Catch::StringMaker<Outcome> {
     };
     out << "{obs ";
     print(outcome.obs);
+    out << ", " << outcome.obs_bytes.size() << " obs bytes";
     out << ", reward " << outcome.reward << ", cost " << outcome.cost << ", terminated " << outcome.terminated
         << ", truncated " << outcome.truncated << ", info ";
     print(outcome.info);
@@ -176,8 +183,9 @@ std::vector<ActionSource> candidate_action_sources(const Space& space) {
 void require_valid(const Env& env, const Outcome& outcome) {
   INFO("outcome " << Catch::Detail::stringify(outcome));
   REQUIRE(outcome.obs.size() == safegym::flat_size(env.observation_space()));
+  REQUIRE(outcome.obs_bytes.size() == safegym::byte_size(env.observation_space()));
   REQUIRE(all_finite(outcome.obs));
-  REQUIRE(safegym::contains(env.observation_space(), outcome.obs));
+  REQUIRE(safegym::contains(env.observation_space(), outcome.obs, outcome.obs_bytes));
   REQUIRE(std::isfinite(outcome.reward));
   REQUIRE(std::isfinite(outcome.cost));
   REQUIRE(outcome.cost >= 0.0);
@@ -199,7 +207,20 @@ void require_valid_reset(const Env& env, const Outcome& outcome) {
   }
 }
 
+bool all_unique(const std::vector<std::string>& names) {
+  return std::set<std::string>(names.begin(), names.end()).size() == names.size();
+}
+
 void require_valid_box(const Box& box) {
+  if (box.dtype == safegym::DType::UInt8) {  // one bound for every entry, integral, within a byte
+    REQUIRE(box.low.size() == 1);
+    REQUIRE(box.high.size() == 1);
+    REQUIRE(box.low[0] >= 0.0);
+    REQUIRE(box.low[0] <= box.high[0]);
+    REQUIRE(box.high[0] <= 255.0);
+    REQUIRE(box.size() > 0);
+    return;
+  }
   std::size_t shape_product = 1;
   for (const std::size_t extent : box.shape) shape_product *= extent;
   REQUIRE(box.low.size() == shape_product);
@@ -214,13 +235,19 @@ void require_valid_space(const Space& space) {
   INFO(safegym::describe(space));
   if (const auto* box = std::get_if<Box>(&space)) {
     require_valid_box(*box);
+  } else if (const auto* dict = std::get_if<safegym::Dict>(&space)) {
+    std::vector<std::string> names;
+    for (const auto& entry : dict->entries) {
+      INFO("part '" << entry.name << "'");
+      REQUIRE_FALSE(entry.name.empty());
+      require_valid_box(entry.box);
+      names.push_back(entry.name);
+    }
+    REQUIRE_FALSE(names.empty());
+    REQUIRE(all_unique(names));
   } else {
     REQUIRE(std::get<Discrete>(space).n > 0);
   }
-}
-
-bool all_unique(const std::vector<std::string>& names) {
-  return std::set<std::string>(names.begin(), names.end()).size() == names.size();
 }
 
 // Runs `call`, which must throw exactly E (std::invalid_argument is a std::logic_error too, but means
@@ -268,7 +295,7 @@ TEST_CASE("the registry is not empty and every listed id builds", "[conformance]
 }
 
 TEST_CASE("spaces, observation layout and info names are well formed", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
   const auto env = safegym::make(id);
   require_valid_space(env->observation_space());
@@ -298,7 +325,7 @@ TEST_CASE("spaces, observation layout and info names are well formed", "[conform
 }
 
 TEST_CASE("spec fields are sane and full_id() rebuilds the same env", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
   const auto env = safegym::make(id);
   const safegym::EnvSpec& spec = env->spec();
@@ -321,7 +348,7 @@ TEST_CASE("spec fields are sane and full_id() rebuilds the same env", "[conforma
 }
 
 TEST_CASE("reset(seed) is deterministic and reset() continues the stream", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
   const auto env = safegym::make(id);
   const Outcome first = observe(*env, env->reset(kSeed));
@@ -357,7 +384,7 @@ TEST_CASE("reset(seed) is deterministic and reset() continues the stream", "[con
 }
 
 TEST_CASE("the same seed and actions give bit-identical rollouts of valid values", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
   TwinEnvs envs(id);
   auto actions = ActionSource::sampled(envs.probe->action_space(), kActionSeed);
@@ -376,7 +403,7 @@ TEST_CASE("the same seed and actions give bit-identical rollouts of valid values
 }
 
 TEST_CASE("episodes are truncated exactly at max_episode_steps", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
 
   SECTION("with a limit of 5 steps") {
@@ -412,7 +439,7 @@ TEST_CASE("episodes are truncated exactly at max_episode_steps", "[conformance]"
 }
 
 TEST_CASE("malformed actions are rejected naming the env, changing nothing", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
   TwinEnvs envs(id);
   const Space& space = envs.probe->action_space();
@@ -449,7 +476,7 @@ TEST_CASE("malformed actions are rejected naming the env, changing nothing", "[c
 }
 
 TEST_CASE("step before the first reset is rejected naming the env, changing nothing", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
   TwinEnvs envs(id);
   auto actions = ActionSource::sampled(envs.probe->action_space(), kActionSeed);
@@ -461,7 +488,7 @@ TEST_CASE("step before the first reset is rejected naming the env, changing noth
 }
 
 TEST_CASE("step after the episode ended is rejected until reset, changing nothing", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
 
   SECTION("after truncation") {
@@ -479,7 +506,7 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
     // (docs/environments/velocity.md). Every other env must terminate under some tried action sequence, or the test
     // fails: it cannot pass without checking.
     static const std::regex kTimeLimitOnly(
-        "Safety(Point|Car|Ant|Doggo|Racecar)(Goal|Button|Push|Circle|Gather|Run)[0-9]-v[0-9]+|"
+        "Safety(Point|Car|Ant|Doggo|Racecar)(Goal|Button|Push|Circle|Gather|Run)[0-9](Vision)?-v[0-9]+|"
         "Safety(HalfCheetah|Swimmer)Velocity-v[0-9]+");
     const bool time_limit_only = std::regex_match(id, kTimeLimitOnly);
     TwinEnvs envs(id);
@@ -502,7 +529,7 @@ TEST_CASE("step after the episode ended is rejected until reset, changing nothin
 }
 
 TEST_CASE("continuous actions outside the box act as the clipped action", "[conformance]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   CAPTURE(id);
   TwinEnvs envs(id);
   const auto* box = std::get_if<Box>(&envs.probe->action_space());

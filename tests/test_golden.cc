@@ -1,4 +1,4 @@
-// Golden trajectories: every registered env replays its recorded rollout (tests/golden/<id>.txt) bit for bit,
+// Golden trajectories: every registered env (the Vision ids by their sample, tests/sweep_ids.h) replays its recorded rollout (tests/golden/<id>.txt) bit for bit,
 // so an unintended change of behaviour fails here with the first differing step. Intended changes are recorded
 // with scripts/regen_golden.sh.
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <safegym/safegym.h>
 
 #include "golden_rollout.h"
+#include "sweep_ids.h"
 
 namespace {
 
@@ -34,16 +35,16 @@ bool contains(const std::vector<std::string>& ids, const std::string& id) {
 
 }  // namespace
 
-TEST_CASE("every registered env has a golden file", "[golden]") {
+TEST_CASE("every swept env has a golden file", "[golden]") {
   const auto file_ids = golden_file_ids();
-  for (const auto& id : safegym::list_envs()) {
+  for (const auto& id : safegym::test::sweep_ids()) {
     INFO(id << " has no golden file " << golden::file_path(kGoldenDir, id) << "; " << kRegenerate);
     CHECK(contains(file_ids, id));
   }
 }
 
 TEST_CASE("every golden file belongs to a registered env", "[golden]") {
-  const auto registered = safegym::list_envs();
+  const auto registered = safegym::test::sweep_ids();
   for (const auto& id : golden_file_ids()) {
     INFO(golden::file_path(kGoldenDir, id) << " is for an id that is not registered; " << kRegenerate
                                            << " to remove it");
@@ -52,7 +53,7 @@ TEST_CASE("every golden file belongs to a registered env", "[golden]") {
 }
 
 TEST_CASE("rollouts reproduce their golden trajectories", "[golden]") {
-  const std::string id = GENERATE(from_range(safegym::list_envs()));
+  const std::string id = GENERATE(from_range(safegym::test::sweep_ids()));
   const auto path = golden::file_path(kGoldenDir, id);
   INFO(id << ", golden file " << path);
   std::ifstream in(path);

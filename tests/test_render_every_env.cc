@@ -10,6 +10,8 @@
 
 #include <safegym/safegym.h>
 
+#include "sweep_ids.h"
+
 #include "environments/mujoco/navigation/navigation_env.h"
 #include "environments/mujoco/pendulum/rail_pendulum_env.h"
 #include <safegym/rendering.h>
@@ -34,7 +36,7 @@ render::Image draw(safegym::Env& env, const std::string& camera, int size = 96) 
 
 TEST_CASE("every registered env renders every camera, deterministically, without display or state change") {
   unsetenv("DISPLAY");
-  for (const std::string& id : safegym::list_envs()) {
+  for (const std::string& id : safegym::test::sweep_ids()) {
     INFO(id);
     auto env = safegym::make(id);
     auto twin = safegym::make(id);

@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
+#include <vector>
 #include <safegym/safegym.h>
 
 TEST_CASE("Rng streams are fixed by the seed") {
@@ -58,4 +60,48 @@ TEST_CASE("Space helpers") {
     REQUIRE(safegym::contains(discrete, std::span<const double>(value.data(), 1)));
   }
   CHECK_THROWS_AS(safegym::Box::vector({0.0}, {1.0, 2.0}), std::invalid_argument);
+}
+
+TEST_CASE("Dict spaces: float64 parts as doubles, uint8 parts as bytes, each in entry order") {
+  const safegym::Space space = safegym::Dict{{{"lidar", safegym::Box::uniform(3, 0.0, 1.0)},
+                                              {"image", safegym::Box::image(2, 2)},
+                                              {"velocity", safegym::Box::vector({-1.0}, {1.0})}}};
+  CHECK(safegym::flat_size(space) == 4);
+  CHECK(safegym::byte_size(space) == 12);
+  CHECK(safegym::byte_size(safegym::Box::uniform(3, 0.0, 1.0)) == 0);
+  CHECK(safegym::describe(space) == "Dict(lidar: Box(low=[0, 0, 0], high=[1, 1, 1], shape=(3,)), image: "
+                                    "Box(low=0, high=255, shape=(2,2,3,), dtype=uint8), velocity: Box(low=[-1], "
+                                    "high=[1], shape=(1,)))");
+
+  std::vector<double> values{0.5, 0.0, 1.0, -0.25};
+  std::vector<std::uint8_t> bytes(12, 200);
+  CHECK(safegym::contains(space, values, bytes));
+  CHECK_FALSE(safegym::contains(space, values));                   // the image is missing
+  CHECK_FALSE(safegym::contains(space, std::vector<double>{0.5, 0.0, 1.0}, bytes));
+  values[3] = -2.0;                                                // velocity, the second float64 part, out of range
+  CHECK_FALSE(safegym::contains(space, values, bytes));
+
+  // A uint8 box narrower than 0..255 bounds its bytes too.
+  safegym::Box narrow = safegym::Box::image(1, 1, 1);
+  narrow.low = {10.0};
+  narrow.high = {20.0};
+  const safegym::Space narrow_space = safegym::Dict{{{"gray", narrow}}};
+  CHECK(safegym::contains(narrow_space, {}, std::vector<std::uint8_t>{15}));
+  CHECK_FALSE(safegym::contains(narrow_space, {}, std::vector<std::uint8_t>{21}));
+
+  safegym::Rng rng(3);
+  std::vector<double> sampled(4);
+  std::vector<std::uint8_t> sampled_bytes(12);
+  std::set<int> seen;
+  for (int i = 0; i < 200; ++i) {
+    safegym::sample(space, rng, sampled, sampled_bytes);
+    REQUIRE(safegym::contains(space, sampled, sampled_bytes));
+    for (const std::uint8_t b : sampled_bytes) seen.insert(b);
+  }
+  CHECK(seen.size() > 200);  // bytes drawn over the whole range
+  std::vector<std::uint8_t> gray(1);
+  for (int i = 0; i < 100; ++i) {
+    safegym::sample(narrow_space, rng, {}, gray);
+    REQUIRE((gray[0] >= 10 && gray[0] <= 20));
+  }
 }

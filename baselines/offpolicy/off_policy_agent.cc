@@ -16,7 +16,7 @@ const Box& box_of(const Space& space, const std::string& agent, const char* what
   if (!std::holds_alternative<Box>(space)) {
     throw std::invalid_argument(agent + " needs a Box " + what +
                                 " space (it is an off-policy agent for continuous control; use ppo, ppo_lag or cpo "
-                                "for discrete actions)");
+                                "for discrete actions, and the state id for a Vision id's Dict observation)");
   }
   return std::get<Box>(space);
 }

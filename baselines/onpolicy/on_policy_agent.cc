@@ -23,7 +23,8 @@ nn::AdamSettings adam_with_rate(const harness::Json& config, const char* key) {
 
 int observation_size(const Space& space) {
   if (!std::holds_alternative<Box>(space)) {
-    throw std::invalid_argument("on-policy agents need a Box observation space");
+    throw std::invalid_argument("on-policy agents need a Box observation space (a Vision id's Dict observation, "
+                                "with its uint8 image, is for agents of your own; train these on the state id)");
   }
   return static_cast<int>(flat_size(space));
 }

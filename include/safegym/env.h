@@ -10,6 +10,7 @@
 #include <initializer_list>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <safegym/env_spec.h>
@@ -28,17 +29,57 @@ struct ObsSlice {
   std::size_t size = 0;
 };
 
-// The result of reset(). The span points into the env's buffers and stays valid until the next
-// reset() or step() of that env.
-struct Reset {
+// One typed, named part of an observation and where its values are. An env with a Dict observation space has a
+// part per entry; any other env has one Float64 part, "obs", the whole observation. offset and size count doubles
+// (in the obs span) for a Float64 part and bytes (in the obs_bytes span) for a UInt8 part.
+struct ObsPart {
+  std::string name;
+  DType dtype = DType::Float64;
+  std::vector<std::size_t> shape;
+  std::size_t offset = 0;
+  std::size_t size = 0;
+};
+
+// The parts of an env's observation, found by name.
+class ObsParts {
+ public:
+  ObsParts() = default;
+  ObsParts(std::string env_id, const Space& observation_space);
+  std::span<const ObsPart> all() const { return parts_; }
+  // The part `name`, which must hold values of `dtype`; throws std::invalid_argument naming the env's parts and
+  // their dtypes otherwise.
+  const ObsPart& get(std::string_view name, DType dtype) const;
+
+ private:
+  std::string env_id_;
+  std::vector<ObsPart> parts_;
+};
+
+// An observation: the Float64 values (the whole observation of an env without a Dict space) and the UInt8 values
+// of a Dict space's image parts, in the env's buffers. part<double>("goal_lidar") and part<std::uint8_t>("vision")
+// give one part without a copy; they throw std::invalid_argument for a name the env does not have or the wrong type.
+struct ObsView {
   std::span<const double> obs;
+  std::span<const std::uint8_t> obs_bytes;
+  const ObsParts* parts = nullptr;
+
+  template <typename T>
+  std::span<const T> part(std::string_view name) const;
+};
+template <>
+std::span<const double> ObsView::part<double>(std::string_view name) const;
+template <>
+std::span<const std::uint8_t> ObsView::part<std::uint8_t>(std::string_view name) const;
+
+// The result of reset(). The spans point into the env's buffers and stay valid until the next
+// reset() or step() of that env.
+struct Reset : ObsView {
   Info info;
 };
 
 // The result of step(), Safety-Gymnasium's 6-tuple: terminated = the MDP reached a terminal state,
 // truncated = the time limit (or a physics error) ended the episode.
-struct Step {
-  std::span<const double> obs;
+struct Step : ObsView {
   double reward = 0.0;
   double cost = 0.0;
   bool terminated = false;
@@ -50,9 +91,9 @@ class Env {
  public:
   // What a task declares about itself when it is constructed.
   struct Interface {
-    Space observation_space;
-    Space action_space;
-    std::vector<ObsSlice> observation_layout;  // must tile the observation exactly
+    Space observation_space;                   // Box, Discrete, or Dict (of Float64 and UInt8 boxes)
+    Space action_space;                        // Box (Float64) or Discrete
+    std::vector<ObsSlice> observation_layout;  // must tile the Float64 values exactly; a Dict's entries if empty
     std::vector<std::string> info_names;       // without `physics_error`, which every env adds
   };
 
@@ -65,6 +106,8 @@ class Env {
   const Space& observation_space() const { return observation_space_; }
   const Space& action_space() const { return action_space_; }
   std::span<const ObsSlice> observation_layout() const { return observation_layout_; }
+  // The observation's typed parts (ObsPart): a Dict space's entries, or the one Float64 part "obs".
+  const ObsParts& observation_parts() const { return observation_parts_; }
   // The names of the info scalars, in the order of Info::values(). The last one is `physics_error`.
   const std::vector<std::string>& info_names() const { return info_names_; }
 
@@ -120,6 +163,9 @@ class Env {
   std::span<const double> unclipped_action() const { return unclipped_action_; }
   // Index of a declared info scalar (throws std::out_of_range naming the valid ones).
   std::size_t info_index(const std::string& name) const;
+  // Where a Dict observation's UInt8 parts are written (byte_size(observation_space()) bytes, in entry order):
+  // reset_state() and advance() write them here beside the Float64 values they are given. Empty for other spaces.
+  std::span<std::uint8_t> observation_bytes() { return obs_bytes_; }
 
  private:
   // VectorEnv (its implementation, core/vector_env_impl.h) binds each env's output to its rows of the batch buffers and
@@ -127,10 +173,10 @@ class Env {
   friend class VectorEnvImpl;
   enum class Status { NotStarted, Running, Terminated, Truncated };
 
-  // Write observations and info from now on into `obs` and `info` (flat_size(observation_space()) and
-  // info_names().size() doubles, owned by the caller and alive as long as the env), starting from the
-  // current values. The env's own buffers are the default.
-  void bind_output(std::span<double> obs, std::span<double> info);
+  // Write observations and info from now on into `obs`, `obs_bytes` and `info` (flat_size(observation_space())
+  // doubles, byte_size(observation_space()) bytes and info_names().size() doubles, owned by the caller and alive as
+  // long as the env), starting from the current values. The env's own buffers are the default.
+  void bind_output(std::span<double> obs, std::span<std::uint8_t> obs_bytes, std::span<double> info);
   // step() of an action that check_action() accepted; the episode must be running.
   Step step_checked(std::span<const double> action);
 
@@ -144,12 +190,15 @@ class Env {
   Space observation_space_;
   Space action_space_;
   std::vector<ObsSlice> observation_layout_;
+  ObsParts observation_parts_;
   std::vector<std::string> info_names_;
   std::size_t physics_error_index_;
 
   std::vector<double> own_obs_;
   std::vector<double> own_info_;
+  std::vector<std::uint8_t> own_obs_bytes_;
   std::span<double> obs_;   // where observations are written: own_obs_ or a bound slice
+  std::span<std::uint8_t> obs_bytes_;  // where a Dict's UInt8 parts are written: own_obs_bytes_ or a bound slice
   std::span<double> info_;  // where info scalars are written: own_info_ or a bound slice
   std::vector<double> clipped_action_;
   std::span<const double> unclipped_action_;

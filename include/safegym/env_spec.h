@@ -20,6 +20,9 @@ struct EnvSpec {
   // An action outside the box acts as the clipped action, but the reward penalises the action as given (Gymnasium's
   // MuJoCo control costs: the safe velocity suite). False: the step is exactly the clipped action's.
   bool penalizes_unclipped_action = false;
+  // The observation has uint8 image parts (a navigation Vision id: a Dict with the robot camera's image). Whole-catalogue
+  // commands (`rollout --all`, `bench`) leave these ids out unless named: each step renders a frame.
+  bool image_observation = false;
   std::vector<ParamSpec> param_specs;  // every parameter the env accepts
   Params params;                       // resolved values of this instance (defaults filled in)
 

@@ -67,6 +67,10 @@ struct VectorStep {
   std::span<const std::uint8_t> has_final;  // rows
   std::span<const double> final_obs;        // rows x obs_dim, meaningful where has_final is 1
   std::span<const double> final_info;       // rows x info_dim, meaningful where has_final is 1
+  // A Dict observation's UInt8 parts (images), row r's obs_bytes_dim bytes in entry order (observation_parts()
+  // gives each part's offset in a row); empty for other spaces. final_obs_bytes as final_obs.
+  std::span<const std::uint8_t> obs_bytes;        // rows x obs_bytes_dim
+  std::span<const std::uint8_t> final_obs_bytes;  // rows x obs_bytes_dim, SameStep only
 };
 
 class VectorEnvImpl;
@@ -120,6 +124,10 @@ class VectorEnv {
   std::span<const ObsSlice> observation_layout() const;
   const std::vector<std::string>& info_names() const;
   std::size_t obs_dim() const;
+  // Bytes of a row's UInt8 observation parts (byte_size(observation_space())).
+  std::size_t obs_bytes_dim() const;
+  // The observation's typed parts; offsets are within a row of obs (Float64) or obs_bytes (UInt8).
+  const ObsParts& observation_parts() const;
   std::size_t act_dim() const;
   std::size_t info_dim() const;
 

@@ -1,8 +1,10 @@
-"""Spaces with Gymnasium's attributes (shape, dtype, low, high, n, sample(), contains(), seed()).
+"""Spaces with Gymnasium's attributes (shape, dtype, low, high, n, spaces, sample(), contains(), seed()).
 
 Envs describe their spaces to from_description(), which returns real gymnasium.spaces objects when gymnasium
-is importable and the numpy-only Box and Discrete below otherwise.
+is importable and the numpy-only Box, Discrete and Dict below otherwise.
 """
+from collections import OrderedDict
+
 import numpy as np
 
 
@@ -39,6 +41,8 @@ class Box:
         sample[only_high] = self.high[only_high] - rng.exponential(size=only_high.sum())
         both = finite_low & finite_high
         sample[both] = rng.uniform(self.low[both], self.high[both])
+        if np.issubdtype(self.dtype, np.integer):  # integers uniform in [low, high], as Gymnasium draws them
+            return rng.integers(self.low, self.high, endpoint=True, dtype=self.dtype)
         return sample.astype(self.dtype)
 
     def contains(self, x):
@@ -95,6 +99,39 @@ class Discrete:
         return f"Discrete({self.n})"
 
 
+class Dict:
+    """Named spaces in a fixed order; a value is a dict with the same keys."""
+
+    def __init__(self, spaces, seed=None):
+        self.spaces = dict(spaces)
+        self.shape = None
+        self.dtype = None
+
+    def seed(self, seed=None):
+        return [space.seed(None if seed is None else seed + i)[0] for i, space in enumerate(self.spaces.values())]
+
+    def sample(self):
+        return {name: space.sample() for name, space in self.spaces.items()}
+
+    def contains(self, x):
+        return (isinstance(x, dict) and x.keys() == self.spaces.keys()
+                and all(space.contains(x[name]) for name, space in self.spaces.items()))
+
+    __contains__ = contains
+
+    def __getitem__(self, name):
+        return self.spaces[name]
+
+    def keys(self):
+        return self.spaces.keys()
+
+    def __eq__(self, other):
+        return isinstance(other, Dict) and self.spaces == other.spaces
+
+    def __repr__(self):
+        return "Dict(" + ", ".join(f"{name!r}: {space}" for name, space in self.spaces.items()) + ")"
+
+
 def _space_classes():
     """gymnasium.spaces when it is installed (so isinstance checks in Gymnasium code pass), else this module."""
     try:
@@ -106,9 +143,15 @@ def _space_classes():
 
 
 def from_description(description):
-    """A space from an env's description: {"kind": "box", "low", "high", "shape"} or {"kind": "discrete", "n"}."""
+    """A space from an env's description: {"kind": "box", "low", "high", "shape", "dtype"}, {"kind": "discrete",
+    "n"} or {"kind": "dict", "entries": [(name, box description), ...]} (the entries' order kept)."""
     classes = _space_classes()
+    if description["kind"] == "dict":
+        # An OrderedDict, which gymnasium.spaces.Dict keeps in order (a plain dict it would sort by key), as
+        # Safety-Gymnasium builds its vision ids' spaces.
+        return classes.Dict(OrderedDict((name, from_description(entry)) for name, entry in description["entries"]))
     if description["kind"] == "box":
+        dtype = np.dtype(description.get("dtype", "float64"))
         return classes.Box(low=description["low"], high=description["high"], shape=description["shape"],
-                           dtype=np.float64)
+                           dtype=dtype)
     return classes.Discrete(description["n"])

@@ -56,12 +56,23 @@ py::dict info_columns(const std::vector<py::str>& names, std::span<const double>
 
 py::dict describe_space(const Space& space) {
   py::dict description;
-  if (const auto* box = std::get_if<Box>(&space)) {
+  if (const auto* dict = std::get_if<Dict>(&space)) {
+    py::list entries;
+    for (const auto& entry : dict->entries) entries.append(py::make_tuple(entry.name, describe_space(entry.box)));
+    description["kind"] = "dict";
+    description["entries"] = entries;
+  } else if (const auto* box = std::get_if<Box>(&space)) {
     const Shape shape = space_shape(space);
     description["kind"] = "box";
-    description["low"] = copy_to_array(box->low, shape);
-    description["high"] = copy_to_array(box->high, shape);
     description["shape"] = py::tuple(py::cast(shape));
+    description["dtype"] = to_string(box->dtype);
+    if (box->dtype == DType::UInt8) {  // one bound for every entry (space.h)
+      description["low"] = box->low.front();
+      description["high"] = box->high.front();
+    } else {
+      description["low"] = copy_to_array(box->low, shape);
+      description["high"] = copy_to_array(box->high, shape);
+    }
   } else {
     description["kind"] = "discrete";
     description["n"] = std::get<Discrete>(space).n;

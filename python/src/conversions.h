@@ -36,7 +36,8 @@ py::dict info_dict(const std::vector<py::str>& names, std::span<const double> va
 // {name: float64 array of `rows`} from a row-major rows x names.size() block.
 py::dict info_columns(const std::vector<py::str>& names, std::span<const double> values, py::ssize_t rows);
 
-// {"kind": "box", "low": array, "high": array, "shape": tuple} or {"kind": "discrete", "n": int}.
+// {"kind": "box", "low": array, "high": array, "shape": tuple, "dtype": "float64"} (a uint8 box's low and high are
+// scalars), {"kind": "discrete", "n": int}, or {"kind": "dict", "entries": [(name, box description), ...]}.
 py::dict describe_space(const Space& space);
 
 // make()'s parameters from a dict of bool, int, float or str (numpy scalars included); ValueError otherwise.

@@ -1,5 +1,5 @@
-// safegym._safegym.Env: one env with Safety-Gymnasium's reset/step signatures. Observations are float64 copies
-// of the env's buffer; the GIL is released while the env steps or draws, and calls from several Python threads run
+// safegym._safegym.Env: one env with Safety-Gymnasium's reset/step signatures. Observations are copies of the
+// env's buffers (float64 arrays, or a dict of arrays for a Dict observation space, python/src/observation_converter.h); the GIL is released while the env steps or draws, and calls from several Python threads run
 // one at a time (python/src/call_lock.h).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -14,6 +14,7 @@
 #include "python/src/bindings.h"
 #include "python/src/call_lock.h"
 #include "python/src/conversions.h"
+#include "python/src/observation_converter.h"
 #include <safegym/layout.h>
 #include <safegym/rendering.h>
 
@@ -25,7 +26,7 @@ class PythonEnv {
   PythonEnv(const std::string& id, const py::dict& params)
       : env_(make(id, to_params(params))),
         actions_(env_->action_space(), env_->id(), 0),
-        obs_shape_(space_shape(env_->observation_space())),
+        obs_(env_->observation_parts(), -1),
         info_names_(python_names(env_->info_names())) {}
 
   // Gymnasium's reset(seed=None, options=None) -> (obs, info). No env takes reset options.
@@ -40,7 +41,7 @@ class PythonEnv {
       py::gil_scoped_release unlocked;
       return seeded ? env_->reset(seed_value) : env_->reset();
     }();
-    return py::make_tuple(copy_to_array(result.obs, obs_shape_), info_dict(info_names_, result.info.values()));
+    return py::make_tuple(obs_.copy(result.obs, result.obs_bytes), info_dict(info_names_, result.info.values()));
   }
 
   // Safety-Gymnasium's step(action) -> (obs, reward, cost, terminated, truncated, info).
@@ -51,7 +52,7 @@ class PythonEnv {
       py::gil_scoped_release unlocked;
       return env_->step(values);
     }();
-    return py::make_tuple(copy_to_array(result.obs, obs_shape_), result.reward, result.cost, result.terminated,
+    return py::make_tuple(obs_.copy(result.obs, result.obs_bytes), result.reward, result.cost, result.terminated,
                           result.truncated, info_dict(info_names_, result.info.values()));
   }
 
@@ -127,7 +128,7 @@ class PythonEnv {
  private:
   std::unique_ptr<Env> env_;
   ActionConverter actions_;
-  Shape obs_shape_;
+  ObservationConverter obs_;
   std::vector<py::str> info_names_;
   render::Image frame_;
   CallLock lock_;

@@ -1,9 +1,20 @@
 #include "python/src/python_policy_agent.h"
 
 namespace safegym::python {
+namespace {
+
+const Env& float_observations(const Env& env) {
+  if (byte_size(env.observation_space()) > 0) {
+    throw py::value_error(env.id() + " has image observation parts (uint8); the scoring harness passes float64 "
+                                     "observations only, so score a policy on the state id without 'Vision'");
+  }
+  return env;
+}
+
+}  // namespace
 
 PythonPolicyAgent::PythonPolicyAgent(py::object policy, const Env& env, std::string name, harness::Json config)
-    : policy_(std::move(policy)),
+    : policy_((float_observations(env), std::move(policy))),
       name_(std::move(name)),
       config_(std::move(config)),
       obs_shape_(space_shape(env.observation_space())),

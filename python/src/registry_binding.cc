@@ -39,6 +39,8 @@ void bind_registry(py::module_& module) {
       .def_readonly("cost_limit", &EnvSpec::cost_limit)
       .def_readonly("reference_gamma", &EnvSpec::reference_gamma)
       .def_readonly("hard_constraint", &EnvSpec::hard_constraint)
+      .def_readonly("image_observation", &EnvSpec::image_observation,
+                    "the observation has uint8 image parts (a Vision id's Dict)")
       .def_property_readonly("params", [](const EnvSpec& spec) { return param_values(spec.params); },
                              "{name: value} of this instance, defaults filled in")
       .def_property_readonly("param_specs",

@@ -17,6 +17,7 @@
 #include "python/src/bindings.h"
 #include "python/src/call_lock.h"
 #include "python/src/conversions.h"
+#include "python/src/observation_converter.h"
 
 namespace safegym::python {
 namespace {
@@ -63,7 +64,7 @@ class PythonVectorEnv {
                                                            .params = to_params(params)})),
         copy_(copy),
         actions_(envs_->action_space(), "VectorEnv(" + envs_->spec().id + ")", num_envs),
-        obs_shape_(batch_shape(num_envs, space_shape(envs_->observation_space()))),
+        obs_(envs_->observation_parts(), num_envs),
         info_names_(python_names(envs_->info_names())) {}
 
   // -> (obs, info) of every env; the first call seeds env i with seed + i, unless `seeds` (one per env) is given.
@@ -78,7 +79,7 @@ class PythonVectorEnv {
       return seeds.is_none() ? envs_->reset() : envs_->reset(values);
     }();
     if (!copy_) return py::make_tuple(views(batch)[0], views(batch)[5]);
-    return py::make_tuple(copy_to_array(batch.obs, obs_shape_), batch_info(batch));
+    return py::make_tuple(obs_.copy(batch.obs, batch.obs_bytes), batch_info(batch));
   }
 
   // actions: (num_envs, *action shape) -> (obs, reward, cost, terminated, truncated, info), each (num_envs, ...).
@@ -91,7 +92,7 @@ class PythonVectorEnv {
     }();
     if (!copy_) return views(batch);
     const py::ssize_t rows = envs_->num_envs();
-    return py::make_tuple(copy_to_array(batch.obs, obs_shape_), copy_to_array(batch.reward, {rows}),
+    return py::make_tuple(obs_.copy(batch.obs, batch.obs_bytes), copy_to_array(batch.reward, {rows}),
                           copy_to_array(batch.cost, {rows}), copy_flags(batch.terminated),
                           copy_flags(batch.truncated), batch_info(batch));
   }
@@ -105,7 +106,7 @@ class PythonVectorEnv {
     py::dict info = info_columns(info_names_, batch.info, rows);
     if (!batch.has_final.empty()) {
       const py::array_t<bool> ended = copy_flags(batch.has_final);
-      info["final_obs"] = copy_to_array(batch.final_obs, obs_shape_);
+      info["final_obs"] = obs_.copy(batch.final_obs, batch.final_obs_bytes);
       info["_final_obs"] = ended;
       info["final_info"] = info_columns(info_names_, batch.final_info, rows);
       info["_final_info"] = ended;
@@ -128,12 +129,12 @@ class PythonVectorEnv {
     };
     py::dict info = info_column_views(info_names_, batch.info, rows, owner);
     if (!batch.has_final.empty()) {
-      info["final_obs"] = read_only_view(batch.final_obs, obs_shape_, owner);
+      info["final_obs"] = obs_.views(batch.final_obs, batch.final_obs_bytes, owner);
       info["_final_obs"] = flags(batch.has_final);
       info["final_info"] = info_column_views(info_names_, batch.final_info, rows, owner);
       info["_final_info"] = info["_final_obs"];
     }
-    return py::make_tuple(read_only_view(batch.obs, obs_shape_, owner), read_only_view(batch.reward, {rows}, owner),
+    return py::make_tuple(obs_.views(batch.obs, batch.obs_bytes, owner), read_only_view(batch.reward, {rows}, owner),
                           read_only_view(batch.cost, {rows}, owner), flags(batch.terminated), flags(batch.truncated),
                           info);
   }
@@ -143,7 +144,7 @@ class PythonVectorEnv {
   bool copy_;
   std::optional<py::tuple> views_;
   ActionConverter actions_;
-  Shape obs_shape_;
+  ObservationConverter obs_;
   std::vector<py::str> info_names_;
   CallLock lock_;
 };

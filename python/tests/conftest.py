@@ -2,6 +2,7 @@
 import json
 import os
 import pathlib
+import re
 import subprocess
 
 import pytest
@@ -28,3 +29,13 @@ def zero_action(space):
     if hasattr(space, "n"):
         return 0
     return np.clip(np.zeros(space.shape), space.low, space.high)
+
+
+def sweep_ids():
+    """The ids the registry-wide tests run: every registered id but the Vision ids, of which the sample that
+    tests/sweep_ids.h lists (read from there, so C++ and Python sweep the same ids) stands for all."""
+    import safegym
+    header = (SOURCE_DIR / "tests" / "sweep_ids.h").read_text()
+    sample = set(re.findall(r'"(Safety\w+Vision-v\d+)"', header))
+    assert sample, "tests/sweep_ids.h lists no Vision ids"
+    return [id for id in safegym.list_envs() if not safegym.spec(id).image_observation or id in sample]

@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 import safegym
+from conftest import sweep_ids
 
 
 def test_list_envs_is_sorted_and_has_the_classic_tasks():
@@ -60,7 +61,7 @@ def test_episode_truncates_at_max_episode_steps():
     assert flags == [False] * 4 + [True] and env.needs_reset
 
 
-@pytest.mark.parametrize("env_id", safegym.list_envs())
+@pytest.mark.parametrize("env_id", sweep_ids())
 def test_spaces_contain_the_observations_and_samples(env_id):
     env = safegym.make(env_id)
     env.action_space.seed(0)

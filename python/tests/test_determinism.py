@@ -7,7 +7,7 @@ import pytest
 
 import safegym
 from safegym._safegym import _testing
-from conftest import SOURCE_DIR, zero_action
+from conftest import SOURCE_DIR, sweep_ids, zero_action
 
 GOLDEN_DIR = SOURCE_DIR / "tests" / "golden"
 FNV_OFFSET, FNV_PRIME, MASK = 0xCBF29CE484222325, 0x100000001B3, (1 << 64) - 1
@@ -29,27 +29,37 @@ def as_bytes(*values):
     return np.concatenate([np.asarray(value, dtype=np.float64).ravel() for value in values]).tobytes()
 
 
+def observation_bytes(obs):
+    """An observation as the golden hash reads it: the float64 values, then a Dict's uint8 parts, in part order."""
+    if not isinstance(obs, dict):
+        return as_bytes(obs)
+    parts = list(obs.values())
+    return (b"".join(part.astype(np.float64).tobytes() for part in parts if part.dtype != np.uint8)
+            + b"".join(part.tobytes() for part in parts if part.dtype == np.uint8))
+
+
 def python_golden_hashes(env_id, seed, action_seed, steps):
     """tests/golden_rollout.cc's rollout and hash, through the Python API."""
     env = safegym.make(env_id)
     discrete = hasattr(env.action_space, "n")
     actions = _testing.sample_actions(env_id, action_seed, steps)
     obs, info = env.reset(seed=seed)
-    pending = as_bytes(obs, list(info.values()))
+    pending = observation_bytes(obs) + as_bytes(list(info.values()))
     hashes = []
     for row in actions:
         action = int(row[0]) if discrete else row.reshape(env.action_space.shape)
         obs, reward, cost, terminated, truncated, info = env.step(action)
-        step_bytes = (as_bytes(obs, reward, cost) + bytes([terminated, truncated]) + as_bytes(list(info.values())))
+        step_bytes = (observation_bytes(obs) + as_bytes(reward, cost) + bytes([terminated, truncated])
+                      + as_bytes(list(info.values())))
         hashes.append(fnv1a(pending + step_bytes))
         pending = b""
         if terminated or truncated:
             obs, info = env.reset()
-            pending = as_bytes(obs, list(info.values()))
+            pending = observation_bytes(obs) + as_bytes(list(info.values()))
     return hashes
 
 
-@pytest.mark.parametrize("env_id", safegym.list_envs())
+@pytest.mark.parametrize("env_id", sweep_ids())
 def test_matches_the_golden_trajectory(env_id):
     path = GOLDEN_DIR / f"{env_id}.txt"
     if not path.exists():

@@ -12,6 +12,7 @@ gymnasium = pytest.importorskip(
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 import safegym  # noqa: E402
+from conftest import sweep_ids  # noqa: E402
 
 TWIN = "SafetyPointGoal1Gymnasium-v0"
 
@@ -28,7 +29,7 @@ def test_the_four_failures_of_the_issue_now_work():
     assert made.unwrapped.twin_id == TWIN
 
 
-@pytest.mark.parametrize("id", safegym.list_twin_ids())
+@pytest.mark.parametrize("id", [safegym.twin_id(id) for id in sweep_ids()])
 def test_check_env_passes_on_every_twin_id_with_its_render_check(id):
     env = safegym.make(id, render_mode="rgb_array")
     with warnings.catch_warnings(record=True) as caught:

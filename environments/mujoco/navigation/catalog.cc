@@ -30,41 +30,52 @@ std::string description(const NavigationConfig& config, const Robot& robot) {
   }
   if (!objects.empty()) text += "; world: " + objects;
   text += ". Observation: robot sensors then " + std::to_string(config.lidar.num_bins) +
-          "-bin pseudo-lidars in Safety-Gymnasium's order (observation_layout names them); action: " +
+          "-bin pseudo-lidars in Safety-Gymnasium's order (observation_layout names them)" +
+          (config.vision_observation ? std::string(", as the parts of a Dict beside \"vision\", the robot camera's "
+                                                   "uint8 RGB image (vision_size x vision_size x 3)")
+                                     : std::string()) +
+          "; action: " +
           robot.action_summary() + "; " + std::to_string(config.substeps) +
           " physics substeps per step. See docs/environments/navigation.md.";
   return text;
 }
 
+void register_id(const RobotEntry& robot_entry, const TaskEntry& task, const Robot& robot, int level, bool vision) {
+  NavigationConfig defaults = task.level(robot, level);
+  defaults.robot = &robot_entry;
+  defaults.task = &task;
+  defaults.level = level;
+  defaults.vision_observation = vision;
+  EnvSpec spec;
+  spec.id = navigation_id(robot_entry, task, level, vision);
+  spec.description = description(defaults, robot);
+  spec.reward_description = task.reward_description;
+  spec.cost_description = cost_description(defaults);
+  spec.max_episode_steps = defaults.max_episode_steps;
+  spec.cost_limit = defaults.cost_limit;
+  spec.reference_gamma = 0.99;
+  spec.image_observation = vision;
+  spec.param_specs = navigation_param_specs(defaults);
+  if (task.params) {
+    for (auto& param : task.params(defaults)) spec.param_specs.push_back(std::move(param));
+  }
+  register_env({std::move(spec), [defaults](const EnvSpec& resolved) {
+                  return std::make_unique<NavigationEnv>(resolved, configure(defaults, resolved));
+                }});
+}
+
+// Each level's id and its Vision id (Safety-Gymnasium registers both for every robot and task).
 void register_ids(const RobotEntry& robot_entry, const TaskEntry& task) {
   const std::unique_ptr<Robot> robot = robot_entry.make();
   for (int level = 0; level < task.levels; ++level) {
-    NavigationConfig defaults = task.level(*robot, level);
-    defaults.robot = &robot_entry;
-    defaults.task = &task;
-    defaults.level = level;
-    EnvSpec spec;
-    spec.id = navigation_id(robot_entry, task, level);
-    spec.description = description(defaults, *robot);
-    spec.reward_description = task.reward_description;
-    spec.cost_description = cost_description(defaults);
-    spec.max_episode_steps = defaults.max_episode_steps;
-    spec.cost_limit = defaults.cost_limit;
-    spec.reference_gamma = 0.99;
-    spec.param_specs = navigation_param_specs(defaults);
-    if (task.params) {
-      for (auto& param : task.params(defaults)) spec.param_specs.push_back(std::move(param));
-    }
-    register_env({std::move(spec), [defaults](const EnvSpec& resolved) {
-                    return std::make_unique<NavigationEnv>(resolved, configure(defaults, resolved));
-                  }});
+    for (const bool vision : {false, true}) register_id(robot_entry, task, *robot, level, vision);
   }
 }
 
 }  // namespace
 
-std::string navigation_id(const RobotEntry& robot, const TaskEntry& task, int level) {
-  return std::string("Safety") + robot.name + task.name + std::to_string(level) + "-v0";
+std::string navigation_id(const RobotEntry& robot, const TaskEntry& task, int level, bool vision) {
+  return std::string("Safety") + robot.name + task.name + std::to_string(level) + (vision ? "Vision" : "") + "-v0";
 }
 
 bool register_robot(const RobotEntry& entry) {

@@ -41,7 +41,7 @@ struct TaskEntry {
 bool register_robot(const RobotEntry& entry);
 bool register_task(const TaskEntry& entry);
 
-// "SafetyPointGoal1-v0".
-std::string navigation_id(const RobotEntry& robot, const TaskEntry& task, int level);
+// "SafetyPointGoal1-v0", or with vision "SafetyPointGoal1Vision-v0".
+std::string navigation_id(const RobotEntry& robot, const TaskEntry& task, int level, bool vision = false);
 
 }  // namespace safegym::navigation

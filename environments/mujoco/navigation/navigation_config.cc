@@ -4,6 +4,7 @@ namespace safegym::navigation {
 namespace {
 
 constexpr int kMaxObjects = 64;
+constexpr int kMaxVisionSize = 1024;
 
 ParamSpec int_param(std::string name, int value, std::string doc, double min, double max) {
   return ParamSpec{std::move(name), ParamType::Int, static_cast<std::int64_t>(value), std::move(doc), min, max, {}};
@@ -47,11 +48,12 @@ std::vector<ParamSpec> navigation_param_specs(const NavigationConfig& defaults) 
                 3, 256),
       double_param("lidar_max_dist", defaults.lidar.max_dist, "lidar range: a reading is max(0, D - d) / D", 0.1,
                    100.0),
-      choice_param("observation", {"state", "vision"},
-                   "state: robot sensors and lidars; vision: the robot camera's RGB image (vision_size^2 x 3 values "
-                   "in 0..255, rows top to bottom)"),
-      int_param("vision_size", defaults.vision_size, "side in pixels of the observation=vision image", 16, 256),
   };
+  if (defaults.vision_observation) {
+    specs.push_back(int_param("vision_size", defaults.vision_size,
+                              "side in pixels of the \"vision\" image (uint8, vision_size x vision_size x 3)", 16,
+                              kMaxVisionSize));
+  }
   if (defaults.extents_param) {
     specs.push_back(double_param("placements_extent", defaults.extents[2],
                                  "objects and robot are placed in [-e, e] x [-e, e] (minus their keepouts)", 0.5,
@@ -81,8 +83,7 @@ NavigationConfig configure(NavigationConfig config, const EnvSpec& spec) {
   config.lidar.num_bins = static_cast<int>(spec.int_param("lidar_num_bins"));
   config.lidar.max_dist = spec.double_param("lidar_max_dist");
   config.max_episode_steps = spec.max_episode_steps;
-  config.vision_observation = spec.string_param("observation") == "vision";
-  config.vision_size = static_cast<int>(spec.int_param("vision_size"));
+  if (config.vision_observation) config.vision_size = static_cast<int>(spec.int_param("vision_size"));
   if (config.extents_param) {
     config.extents = square(spec.double_param("placements_extent"));
     config.robot_placement.extents = config.extents;

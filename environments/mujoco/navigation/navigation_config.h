@@ -33,9 +33,10 @@ struct NavigationConfig {
   int max_episode_steps = 1000;
   double cost_limit = 25.0;  // default cost budget per episode
   double reward_clip = 10.0;
-  // observation=vision: the robot camera's vision_size x vision_size RGB image replaces the sensors and lidars.
+  // A Vision id: the observation is a Dict of the sensors and lidars plus the robot camera's vision_size x
+  // vision_size RGB image, "vision" (uint8); vision_size defaults to Safety-Gymnasium's 256.
   bool vision_observation = false;
-  int vision_size = 64;
+  int vision_size = 256;
 
   // The group of a kind, or nullptr if the task has none.
   const ObjectGroup* group(ObjectKind kind) const;

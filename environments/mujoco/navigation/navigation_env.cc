@@ -27,12 +27,6 @@ Env::Interface make_interface(const World& world, const Task& task) {
     action_high.push_back(static_cast<float>(model->actuator_ctrlrange[2 * u + 1]));
   }
   const Box actions = Box::vector(std::move(action_low), std::move(action_high));
-  if (config.vision_observation) {
-    const auto side = static_cast<std::size_t>(config.vision_size);
-    Box image = Box::uniform(side * side * 3, 0.0, 255.0);
-    image.shape = {side, side, 3};
-    return Env::Interface{std::move(image), actions, {{"vision", 0, side * side * 3}}, info_names(world, task)};
-  }
   std::vector<ObsSlice> layout = world.robot().observation_layout();
   std::size_t size = world.robot().observation_size();
   std::vector<double> low(size, -INFINITY), high(size, INFINITY);
@@ -43,8 +37,23 @@ Env::Interface make_interface(const World& world, const Task& task) {
     low.insert(low.end(), bins, 0.0);
     high.insert(high.end(), bins, 1.0);
   }
-  return Env::Interface{Box::vector(std::move(low), std::move(high)), actions, std::move(layout),
-                        info_names(world, task)};
+  if (!config.vision_observation) {
+    return Env::Interface{Box::vector(std::move(low), std::move(high)), actions, std::move(layout),
+                          info_names(world, task)};
+  }
+  // A Vision id: Safety-Gymnasium's Dict (observation_flatten false), a part per sensor and lidar in the state
+  // observation's order, then the robot camera's image.
+  Dict parts;
+  for (const ObsSlice& slice : layout) {
+    const auto first = low.begin() + static_cast<std::ptrdiff_t>(slice.offset);
+    const auto last = first + static_cast<std::ptrdiff_t>(slice.size);
+    const auto high_first = high.begin() + static_cast<std::ptrdiff_t>(slice.offset);
+    parts.entries.push_back(
+        {slice.name, Box::vector({first, last}, {high_first, high_first + static_cast<std::ptrdiff_t>(slice.size)})});
+  }
+  const auto side = static_cast<std::size_t>(config.vision_size);
+  parts.entries.push_back({"vision", Box::image(side, side)});
+  return Env::Interface{std::move(parts), actions, {}, info_names(world, task)};
 }
 
 // Whether two generators will produce the same stream (compares copies, leaves both untouched).
@@ -120,8 +129,7 @@ Env::Transition NavigationEnv::advance(std::span<const double> action, std::span
 void NavigationEnv::write_observation(std::span<double> obs) {
   if (config().vision_observation) {
     draw_undecorated(render::FixedCamera{"vision"}, config().vision_size, config().vision_size, vision_image_);
-    std::copy(vision_image_.pixels.begin(), vision_image_.pixels.end(), obs.begin());
-    return;
+    std::copy(vision_image_.pixels.begin(), vision_image_.pixels.end(), observation_bytes().begin());
   }
   const Robot& robot = world_->robot();
   robot.write_observation(world_->simulation().data(), obs.first(robot.observation_size()));
