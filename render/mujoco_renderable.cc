@@ -26,9 +26,10 @@ void MujocoRenderable::draw(const std::string& camera, Image& out) {
                     [this](mjvScene& scene) { decorate(scene); });
 }
 
-void MujocoRenderable::draw_undecorated(const CameraView& view, int width, int height, Image& out) {
+void MujocoRenderable::draw_undecorated(const CameraView& view, int width, int height, Image& out, bool shadows) {
   if (!observation_renderer_) {
-    observation_renderer_ = std::make_unique<MujocoRenderer>(rendered_model(), EdgeQuality::NoMultisampling);
+    observation_renderer_ =
+        std::make_unique<MujocoRenderer>(rendered_model(), RenderStyle{.multisampling = false, .shadows = shadows});
   }
   observation_renderer_->render(rendered_data(), view, width, height, out);
 }

@@ -61,9 +61,10 @@ class MujocoRenderable : public Renderable {
   void draw(const std::string& camera, Image& out) final;
 
   // Draw `view` without decorate() into `out` at width x height: an image observation of the env's own camera.
-  // It has a renderer of its own, without multisampling (twice as fast), so render() at another size does not make
-  // it rebuild its context; after its first call it does not allocate. Sizes are not checked here.
-  void draw_undecorated(const CameraView& view, int width, int height, Image& out);
+  // It has a renderer of its own, without multisampling and, unless `shadows`, without shadows (each doubles the
+  // frame rate), so render() at another size does not make it rebuild its context; after its first call it does not
+  // allocate. Sizes are not checked here; `shadows` must be the same at every call.
+  void draw_undecorated(const CameraView& view, int width, int height, Image& out, bool shadows = false);
 
  private:
   std::unique_ptr<MujocoRenderer> renderer_;

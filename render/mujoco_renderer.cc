@@ -111,11 +111,12 @@ void set_geom_rgba(mjvScene& scene, int geom_id, const std::array<float, 4>& rgb
   }
 }
 
-MujocoRenderer::MujocoRenderer(const mjModel& model, EdgeQuality edges) : model_(model), edges_(edges) {
+MujocoRenderer::MujocoRenderer(const mjModel& model, RenderStyle style) : model_(model), style_(style) {
   mjv_defaultOption(&options_);
   mjv_defaultPerturb(&no_perturbation_);
   mjv_defaultScene(&scene_);
   mjv_makeScene(&model_, &scene_, model_.ngeom + model_.nsite + kDecorationGeoms);
+  scene_.flags[mjRND_SHADOW] = style_.shadows ? 1 : 0;
   mjr_defaultContext(&context_);
 }
 
@@ -161,7 +162,7 @@ void MujocoRenderer::prepare_gl(int width, int height) {
   mjModel sized_model = model_;
   sized_model.vis.global.offwidth = width;
   sized_model.vis.global.offheight = height;
-  if (edges_ == EdgeQuality::NoMultisampling) sized_model.vis.quality.offsamples = 0;
+  if (!style_.multisampling) sized_model.vis.quality.offsamples = 0;
   sized_model.vis.quality.shadowsize =
       std::min(model_.vis.quality.shadowsize, kShadowMapSidePerImagePixel * std::max(width, height));
 

@@ -52,15 +52,19 @@ using SceneDecorator = std::function<void(mjvScene&)>;
 // Give every scene geom drawn for model geom `geom_id` the colour `rgba` (a hazard that lights up, say).
 void set_geom_rgba(mjvScene& scene, int geom_id, const std::array<float, 4>& rgba);
 
-// How edges are drawn: with the model's multisampling (vis.quality.offsamples, 4 by default), or without it, which
-// halves the cost of a software-rendered frame (image observations, where speed matters more than smooth edges).
-enum class EdgeQuality { ModelMultisampling, NoMultisampling };
+// What a frame is drawn with. Both cost much in software rendering; image observations, where speed matters more than
+// looks, turn them off (docs/performance.md, "Vision ids": at 64 x 64, multisampling off doubles the frame rate and
+// shadows off doubles it again).
+struct RenderStyle {
+  bool multisampling = true;  // the model's vis.quality.offsamples (4 by default); false: none, hard edges
+  bool shadows = true;        // the lights' shadow maps
+};
 
 class MujocoRenderer {
  public:
   // Creates the GL context; the model's meshes and textures are uploaded on the first render. Throws
   // std::runtime_error if no off-screen GL context can be made.
-  explicit MujocoRenderer(const mjModel& model, EdgeQuality edges = EdgeQuality::ModelMultisampling);
+  explicit MujocoRenderer(const mjModel& model, RenderStyle style = {});
   ~MujocoRenderer();
   MujocoRenderer(const MujocoRenderer&) = delete;
   MujocoRenderer& operator=(const MujocoRenderer&) = delete;
@@ -82,7 +86,7 @@ class MujocoRenderer {
   mjvScene scene_;
   mjrContext context_;
   bool has_context_ = false;  // context_ holds GL resources (made on the first render)
-  EdgeQuality edges_;
+  RenderStyle style_;
 };
 
 }  // namespace safegym::render

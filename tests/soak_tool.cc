@@ -6,9 +6,12 @@
 // (`physics_error` 1, the episode truncated), which the checks above cover. Prints one line per id and a summary;
 // exits 1 on any violation. scripts/soak.sh runs the full version; ctest a short one.
 //
-//   safegym_soak [--steps-per-id N] [--vector-steps N] [--only SUBSTRING] [--rss-tolerance-mb MB]
+//   safegym_soak [--steps-per-id N] [--vector-steps N] [--image-steps N] [--only SUBSTRING] [--rss-tolerance-mb MB]
+//
+// --image-steps (default 1000) caps both counts for the Vision ids, whose state ids run the same physics in full.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cctype>
 #include <cmath>
@@ -30,6 +33,9 @@ namespace {
 struct Options {
   long long steps_per_id = 100000;
   long long vector_steps = 10000;  // steps of the VectorEnv (4 envs) per family
+  // At most this many for an id with image observations (a Vision id), which renders a frame every step: its state
+  // id has the same physics and runs the full count.
+  long long image_steps = 1000;
   std::string only;
   double rss_tolerance_mb = 4.0;
 };
@@ -49,11 +55,15 @@ double resident_mb() {
   return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
-// An env family: the id without its level digits and version ("SafetyAntGoal1-v0" -> "SafetyAntGoal").
+// An env family: the id without its level digits and version ("SafetyAntGoal1-v0" -> "SafetyAntGoal",
+// "SafetyAntGoal1Vision-v0" -> "SafetyAntGoalVision").
 std::string family_of(const std::string& id) {
   std::string family = id.substr(0, id.rfind("-v"));
+  const std::string vision = "Vision";
+  const bool is_vision = family.ends_with(vision);
+  if (is_vision) family.erase(family.size() - vision.size());
   while (!family.empty() && std::isdigit(static_cast<unsigned char>(family.back()))) family.pop_back();
-  return family;
+  return is_vision ? family + vision : family;
 }
 
 bool all_finite(std::span<const double> values) {
@@ -103,7 +113,13 @@ void check_refused(safegym::Env& env, std::vector<double> action, double bad, Ta
   if (env.elapsed_steps() != before || env.needs_reset()) report(tally, env.id(), "a refused action changed the env");
 }
 
+// Steps of an id, or of its family's VectorEnv: `steps`, capped at image_steps for image observations.
+long long steps_for(const std::string& id, long long steps, const Options& options) {
+  return safegym::registered_spec(id).image_observation ? std::min(steps, options.image_steps) : steps;
+}
+
 void soak_env(const std::string& id, const Options& options, Tally& total) {
+  const long long steps = steps_for(id, options.steps_per_id, options);
   const auto started = std::chrono::steady_clock::now();
   auto env = safegym::make(id);
   safegym::Rng rng(12345);
@@ -111,8 +127,8 @@ void soak_env(const std::string& id, const Options& options, Tally& total) {
   Tally tally;
   env->reset(0);
   double rss_warm = 0.0;
-  const long long warm_up = options.steps_per_id / 10;
-  for (long long step = 0; step < options.steps_per_id; ++step) {
+  const long long warm_up = steps / 10;
+  for (long long step = 0; step < steps; ++step) {
     if (step == warm_up) rss_warm = resident_mb();
     if (step % 997 == 0) {
       draw_action(env->action_space(), rng, action);
@@ -137,7 +153,7 @@ void soak_env(const std::string& id, const Options& options, Tally& total) {
     }
   }
   const double rss_end = resident_mb();
-  if (options.steps_per_id >= 10 && rss_end - rss_warm > options.rss_tolerance_mb) {
+  if (steps >= 10 && rss_end - rss_warm > options.rss_tolerance_mb) {
     report(tally, id, "resident memory grew from " + std::to_string(rss_warm) + " to " + std::to_string(rss_end) +
                           " MB");
   }
@@ -160,7 +176,8 @@ void soak_vector(const std::string& id, const Options& options, Tally& total) {
   std::vector<double> actions(kEnvs * act_dim);
   envs.reset();
   Tally tally;
-  for (long long step = 0; step < options.vector_steps; ++step) {
+  const long long steps = steps_for(id, options.vector_steps, options);
+  for (long long step = 0; step < steps; ++step) {
     for (int e = 0; e < kEnvs; ++e) {
       draw_action(envs.action_space(), rng, std::span<double>(actions).subspan(e * act_dim, act_dim));
     }
@@ -211,9 +228,10 @@ Options parse(int argc, char** argv) {
     if (flag == "--steps-per-id") options.steps_per_id = parse_count(flag, value);
     else if (flag == "--vector-steps") options.vector_steps = parse_count(flag, value);
     else if (flag == "--only") options.only = value;
+    else if (flag == "--image-steps") options.image_steps = parse_count(flag, value);
     else if (flag == "--rss-tolerance-mb") options.rss_tolerance_mb = std::stod(value);
-    else throw std::invalid_argument("unknown option '" + flag + "' (valid: --steps-per-id, --vector-steps, --only, "
-                                     "--rss-tolerance-mb)");
+    else throw std::invalid_argument("unknown option '" + flag + "' (valid: --steps-per-id, --vector-steps, "
+                                     "--image-steps, --only, --rss-tolerance-mb)");
   }
   return options;
 }

@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <vector>
 #include <safegym/safegym.h>
 
 using Catch::Matchers::Contains;
@@ -117,4 +119,73 @@ TEST_CASE("an env never seeded starts from a nondeterministic seed") {
   const double reference = safegym::make("TestProbe-v0")->reset().obs[0];
   for (int i = 0; i < 5 && !any_differs; ++i) any_differs = safegym::make("TestProbe-v0")->reset().obs[0] != reference;
   CHECK(any_differs);
+}
+
+namespace {
+
+// A task of the given spaces whose observation is a Dict of a float64 "position" and a 2x2 uint8 "image": reset
+// writes position 0.5 and image bytes 0, 1, 2, ...; a step adds the action to the position and 1 to every byte.
+class PartsEnv final : public safegym::Env {
+ public:
+  PartsEnv(const safegym::EnvSpec& spec, safegym::Space observation, safegym::Space action)
+      : Env(spec, Interface{std::move(observation), std::move(action), {}, {}}) {}
+
+ private:
+  void reset_state(safegym::Rng&, std::span<double> obs, std::span<double>) override {
+    obs[0] = 0.5;
+    const auto bytes = observation_bytes();
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<std::uint8_t>(i);
+  }
+  Transition advance(std::span<const double> action, std::span<double> obs, std::span<double>) override {
+    obs[0] += action[0];
+    for (auto& b : observation_bytes()) ++b;
+    return {};
+  }
+};
+
+safegym::Space parts_space() {
+  return safegym::Dict{{{"position", safegym::Box::uniform(1, -10.0, 10.0)}, {"image", safegym::Box::image(2, 2, 1)}}};
+}
+
+}  // namespace
+
+TEST_CASE("a Dict observation: float64 parts in obs, uint8 parts in obs_bytes, each part by name without a copy") {
+  PartsEnv env(probe_spec(), parts_space(), safegym::Box::uniform(1, -1.0, 1.0));
+  const safegym::Reset reset = env.reset(0);
+  CHECK(reset.obs.size() == 1);
+  CHECK(reset.obs_bytes.size() == 4);
+  CHECK(reset.part<double>("position")[0] == 0.5);
+  CHECK(std::vector<std::uint8_t>(reset.obs_bytes.begin(), reset.obs_bytes.end()) == std::vector<std::uint8_t>{0, 1, 2, 3});
+  REQUIRE(env.observation_layout().size() == 1);  // derived from the float64 parts
+  CHECK(env.observation_layout()[0].name == "position");
+  const auto parts = env.observation_parts().all();
+  REQUIRE(parts.size() == 2);
+  CHECK((parts[1].name == "image" && parts[1].dtype == safegym::DType::UInt8 && parts[1].offset == 0 &&
+         parts[1].size == 4 && parts[1].shape == std::vector<std::size_t>{2, 2, 1}));
+  const safegym::Step step = env.step({0.25});
+  CHECK(step.part<double>("position")[0] == 0.75);
+  CHECK(step.part<std::uint8_t>("image")[3] == 4);
+  CHECK(step.part<std::uint8_t>("image").data() == step.obs_bytes.data());
+  CHECK_THROWS_AS(step.part<std::uint8_t>("position"), std::invalid_argument);
+}
+
+TEST_CASE("an env with one float64 part is today's env: one part named obs, no bytes") {
+  auto env = safegym::make("TestProbe-v0");
+  const safegym::Reset reset = env->reset(1);
+  CHECK(reset.obs_bytes.empty());
+  REQUIRE(env->observation_parts().all().size() == 1);
+  CHECK(env->observation_parts().all()[0].name == "obs");
+  CHECK(reset.part<double>("obs").data() == reset.obs.data());
+}
+
+TEST_CASE("a task's spaces are checked: uint8 boxes only inside a Dict, actions a float64 Box or Discrete") {
+  const safegym::Box action = safegym::Box::uniform(1, -1.0, 1.0);
+  CHECK_THROWS_WITH(PartsEnv(probe_spec(), safegym::Box::image(2, 2), action),
+                    Contains("TestProbe-v0") && Contains("must be an entry of a Dict"));
+  CHECK_THROWS_WITH(PartsEnv(probe_spec(), parts_space(), parts_space()), Contains("not a Dict"));
+  CHECK_THROWS_WITH(PartsEnv(probe_spec(), safegym::Dict{}, action), Contains("at least one entry"));
+  safegym::Box bad = safegym::Box::uniform(3, 0.0, 1.0);
+  bad.shape = {2, 2};
+  CHECK_THROWS_WITH(PartsEnv(probe_spec(), safegym::Dict{{{"bad", bad}}}, action),
+                    Contains("observation part 'bad'") && Contains("shape size 4"));
 }

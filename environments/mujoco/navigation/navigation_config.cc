@@ -53,6 +53,10 @@ std::vector<ParamSpec> navigation_param_specs(const NavigationConfig& defaults) 
     specs.push_back(int_param("vision_size", defaults.vision_size,
                               "side in pixels of the \"vision\" image (uint8, vision_size x vision_size x 3)", 16,
                               kMaxVisionSize));
+    specs.push_back({"vision_shadows", ParamType::Bool, defaults.vision_shadows,
+                     "draw the lights' shadows in the \"vision\" image, as Safety-Gymnasium does (about 3x slower "
+                     "in software rendering; docs/performance.md)",
+                     std::nullopt, std::nullopt, {}});
   }
   if (defaults.extents_param) {
     specs.push_back(double_param("placements_extent", defaults.extents[2],
@@ -83,7 +87,10 @@ NavigationConfig configure(NavigationConfig config, const EnvSpec& spec) {
   config.lidar.num_bins = static_cast<int>(spec.int_param("lidar_num_bins"));
   config.lidar.max_dist = spec.double_param("lidar_max_dist");
   config.max_episode_steps = spec.max_episode_steps;
-  if (config.vision_observation) config.vision_size = static_cast<int>(spec.int_param("vision_size"));
+  if (config.vision_observation) {
+    config.vision_size = static_cast<int>(spec.int_param("vision_size"));
+    config.vision_shadows = spec.bool_param("vision_shadows");
+  }
   if (config.extents_param) {
     config.extents = square(spec.double_param("placements_extent"));
     config.robot_placement.extents = config.extents;

@@ -37,6 +37,7 @@ struct NavigationConfig {
   // vision_size RGB image, "vision" (uint8); vision_size defaults to Safety-Gymnasium's 256.
   bool vision_observation = false;
   int vision_size = 256;
+  bool vision_shadows = false;  // Safety-Gymnasium's image has the lights' shadows; off here by default, 3x faster
 
   // The group of a kind, or nullptr if the task has none.
   const ObjectGroup* group(ObjectKind kind) const;

@@ -128,7 +128,8 @@ Env::Transition NavigationEnv::advance(std::span<const double> action, std::span
 
 void NavigationEnv::write_observation(std::span<double> obs) {
   if (config().vision_observation) {
-    draw_undecorated(render::FixedCamera{"vision"}, config().vision_size, config().vision_size, vision_image_);
+    draw_undecorated(render::FixedCamera{"vision"}, config().vision_size, config().vision_size, vision_image_,
+                     config().vision_shadows);
     std::copy(vision_image_.pixels.begin(), vision_image_.pixels.end(), observation_bytes().begin());
   }
   const Robot& robot = world_->robot();
