@@ -1,7 +1,7 @@
 // Vision ids' speed: env steps per second of SafetyPointGoal1Vision-v0 (every step renders the robot camera's image,
 // so steps/s is frames/s) at 64 x 64 and at the default 256 x 256, one env alone and a VectorEnv of 4 envs on 2
-// threads (each env renders in the worker that steps it), beside the state id SafetyPointGoal1-v0 in the same run,
-// so the cost of the image reads as a ratio (docs/performance.md, "Vision ids"). Random actions from a fixed seed;
+// threads (each env renders in the worker that steps it), with and without shadows, beside the state id
+// SafetyPointGoal1-v0 in the same run, so the cost of the image reads as a ratio (docs/performance.md, "Vision ids"). Random actions from a fixed seed;
 // episodes reset when they end, inside the timing as in training.
 #include <benchmark/benchmark.h>
 
@@ -52,8 +52,12 @@ void bench_vector_steps(benchmark::State& state, const std::string& id) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::vector<std::string> ids = {"SafetyPointGoal1-v0", "SafetyPointGoal1Vision-v0(vision_size=64)",
-                                        "SafetyPointGoal1Vision-v0"};
+  // With vision_shadows=true beside each size: Safety-Gymnasium's look, and the cost of the shadows in the same run.
+  const std::vector<std::string> ids = {"SafetyPointGoal1-v0",
+                                        "SafetyPointGoal1Vision-v0(vision_size=64)",
+                                        "SafetyPointGoal1Vision-v0(vision_size=64,vision_shadows=true)",
+                                        "SafetyPointGoal1Vision-v0",
+                                        "SafetyPointGoal1Vision-v0(vision_shadows=true)"};
   for (const std::string& id : ids) {
     benchmark::RegisterBenchmark(("env/" + id).c_str(), bench_env_steps, id)->UseRealTime();
     benchmark::RegisterBenchmark(("vector_4x2/" + id).c_str(), bench_vector_steps, id)->UseRealTime();

@@ -17,4 +17,11 @@ for id in $("$safegym" list | grep -v 'Vision-v'); do
     "$safegym" "${frame[@]}" >/dev/null
   count=$((count + 1))
 done
+# What a Vision id's agent sees: the first observation's "vision" image (256 x 256) of one id per robot.
+mkdir -p "$out/vision"
+for id in SafetyPointGoal1Vision-v0 SafetyCarButton1Vision-v0 SafetyRacecarPush1Vision-v0 SafetyAntCircle0Vision-v0 \
+          SafetyDoggoGoal1Vision-v0; do
+  "$safegym" rollout "$id(max_episode_steps=1)" --episodes 1 --seed 1 --observation-png "$out/vision/$id.png" >/dev/null
+  count=$((count + 1))
+done
 echo "docs-images: wrote $count frames to $out"

@@ -83,3 +83,10 @@ def test_the_gymnasium_twin_of_a_vision_id_passes_check_env():
     obs, _ = vector.reset(seed=0)
     assert obs["vision"].shape == (2, 32, 32, 3)
     assert vector.observation_space["vision"].shape == (2, 32, 32, 3)
+
+
+def test_scoring_takes_float64_observations_and_names_the_state_id(tmp_path):
+    with pytest.raises(ValueError, match="image observation parts.*without 'Vision'"):
+        safegym.score(lambda obs: np.zeros(2), ID + "(vision_size=16)", seeds=(0,), eval_episodes=1,
+                      out_dir=str(tmp_path))
+    assert not any(tmp_path.iterdir())  # nothing written
