@@ -1,7 +1,9 @@
 // OsmesaContext: an off-screen OpenGL context rendered in software by Mesa (OSMesa), so drawing needs neither a
-// display (DISPLAY may be unset) nor a GPU. One per renderer instance; use it from one thread at a time. A context
-// may be current on one thread only, so a renderer that moves between threads (an env of an asynchronous VectorEnv is
-// stepped by whichever worker claims it) releases it after each frame: Current does both.
+// display (DISPLAY may be unset) nor a GPU. One per renderer instance; use it from one thread at a time. The renderer
+// makes it current for each frame and releases it after (Current does both): a context left current on a thread
+// (the calling thread of a VectorEnv steps envs too) outlives its env there, and the next context made current on that
+// thread crashed (tests/test_navigation_vision.cc); an env of an asynchronous VectorEnv is also drawn by whichever
+// worker claims it.
 //
 // OSMesa draws into a framebuffer in our own memory. That buffer is only what OSMesaMakeCurrent requires: the
 // MuJoCo renderer draws into MuJoCo's offscreen framebuffer object and reads it back from there. How MuJoCo finds

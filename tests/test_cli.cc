@@ -418,3 +418,20 @@ TEST_CASE("rollout --observation-png writes a Vision id's first camera image, an
   CHECK(contains(state.err, "no image in its observation"));
   CHECK_FALSE(fs::exists(scratch.file("x.png")));
 }
+
+TEST_CASE("info --json of a Vision id shows its Dict space with a uint8 image part") {
+  const CliResult result = run_cli("info SafetyPointGoal1Vision-v0 --json");
+  REQUIRE(result.exit_code == 0);
+  const json info = json::parse(result.out);
+  const json& space = info.at("observation_space");
+  CHECK(space.at("type") == "dict");
+  const json& image = space.at("entries").back();
+  CHECK(image.at("name") == "vision");
+  CHECK(image.at("dtype") == "uint8");
+  CHECK(image.at("shape") == json::parse("[256, 256, 3]"));
+  CHECK(image.at("low") == 0.0);
+  CHECK(image.at("high") == 255.0);
+  CHECK(space.at("entries").front().at("name") == "accelerometer");
+  CHECK(info.at("image_observation") == true);
+  CHECK(info.at("observation_parts").back().at("size") == 256 * 256 * 3);
+}

@@ -202,3 +202,70 @@ TEST_CASE("a Vision id in a VectorEnv: a uint8 batch per row, equal to envs step
     }
   }
 }
+
+TEST_CASE("a Vision id in an asynchronous VectorEnv: an env stepped by any worker renders the same image") {
+  // Workers claim sent envs in any order, so an env's frames are drawn on different threads.
+  const std::string id = "SafetyDoggoGather1Vision-v0(vision_size=24,max_episode_steps=9)";
+  constexpr int kNumEnvs = 4;
+  safegym::VectorEnv batch(id, kNumEnvs, {.num_threads = 2, .seed = 8, .batch_size = 2});
+  std::vector<std::unique_ptr<safegym::Env>> single;
+  for (int i = 0; i < kNumEnvs; ++i) {
+    single.push_back(safegym::make(id));
+    single.back()->reset(8 + i);
+  }
+  batch.reset();
+  const std::size_t act_dim = batch.act_dim();
+  const std::size_t row_bytes = batch.obs_bytes_dim();
+  const std::vector<int> all = {0, 1, 2, 3};
+  safegym::Rng actions(6);
+  std::vector<double> action(kNumEnvs * act_dim);
+  for (int t = 0; t < 30; ++t) {
+    for (int i = 0; i < kNumEnvs; ++i) {
+      safegym::sample(batch.action_space(), actions, std::span(action).subspan(i * act_dim, act_dim));
+    }
+    // Alternate a synchronous step (chunks on the caller and worker 0) and a send/recv round (any worker).
+    if (t % 2 == 0) {
+      const safegym::VectorStep step = batch.step(action);
+      for (int i = 0; i < kNumEnvs; ++i) {
+        safegym::Env& alone = *single[i];
+        const std::vector<std::uint8_t> expected =
+            alone.needs_reset() ? copy(alone.reset().obs_bytes)
+                                : copy(alone.step(std::span<const double>(action).subspan(i * act_dim, act_dim)).obs_bytes);
+        REQUIRE(copy(step.obs_bytes.subspan(i * row_bytes, row_bytes)) == expected);
+      }
+      continue;
+    }
+    batch.send(action, all);
+    for (int received = 0; received < kNumEnvs;) {
+      const safegym::VectorStep step = batch.recv();
+      for (std::size_t r = 0; r < step.env_ids.size(); ++r, ++received) {
+        const int i = step.env_ids[r];
+        safegym::Env& alone = *single[i];
+        const std::vector<std::uint8_t> expected =
+            alone.needs_reset() ? copy(alone.reset().obs_bytes)
+                                : copy(alone.step(std::span<const double>(action).subspan(i * act_dim, act_dim)).obs_bytes);
+        REQUIRE(copy(step.obs_bytes.subspan(r * row_bytes, row_bytes)) == expected);
+      }
+    }
+  }
+}
+
+TEST_CASE("Vision VectorEnvs made and destroyed one after another keep rendering") {
+  // Regression: a context left current on a thread after its env was destroyed (the calling thread steps chunk 0 of
+  // a VectorEnv) crashed the next context made current on that thread, in about half the runs of this test. Contexts
+  // are now released after each frame.
+  for (const std::string id : {"SafetyAntCircle0Vision-v0", "SafetyCarPush2Vision-v0", "SafetyDoggoGather1Vision-v0",
+                               "SafetyPointGoal1Vision-v0"}) {
+    INFO(id);
+    safegym::VectorEnv batch(id + "(vision_size=48)", 4, {.num_threads = 2, .seed = 1, .batch_size = 2});
+    batch.reset();
+    std::vector<double> action(4 * batch.act_dim(), 0.2);
+    const std::vector<int> all = {0, 1, 2, 3};
+    for (int t = 0; t < 5; ++t) {
+      REQUIRE(batch.step(action).obs_bytes.size() == 4 * 48 * 48 * 3);
+      batch.send(action, all);
+      batch.recv();
+      batch.recv();
+    }
+  }
+}
