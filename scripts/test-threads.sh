@@ -23,7 +23,11 @@ export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/
 cd "$build_dir"
 pattern="$(IFS='|'; echo "^(${tests[*]}):")"
 status=0
-ctest --output-on-failure --no-tests=error -j "$jobs" -R "$pattern" "$@" || status=$?
+# Left out: test_navigation_vision's case that builds every Vision id one after another on one thread. It starts no
+# thread; after some dozens of GL contexts made on that thread, TSan's deadlock detector stops the process ("CHECK
+# failed: n_all_locks_ < 64", in a lock MuJoCo's mj_loadXML takes): in its view the thread then holds 64 locks, taken
+# and released inside libraries built without TSan (Mesa, LLVM, MuJoCo). scripts/test.sh runs the case.
+ctest --output-on-failure --no-tests=error -j "$jobs" -R "$pattern" -E "every Vision id builds" "$@" || status=$?
 # Python: several threads on one Env and one VectorEnv, and the VectorEnv's own worker threads.
 LD_PRELOAD="$(gcc -print-file-name=libtsan.so.2)" PYTHONPATH="$build_dir/python" PYTHONDONTWRITEBYTECODE=1 \
   SAFEGYM_CLI="$build_dir/apps/safegym" /usr/bin/python3 -m pytest -q -p no:cacheprovider \

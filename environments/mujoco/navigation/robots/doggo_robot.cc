@@ -17,6 +17,10 @@ class DoggoRobot final : public Robot {
   const char* name() const override { return "Doggo"; }
   std::string_view mjcf() const override { return embedded_asset("robots/doggo.xml"); }
   int action_size() const override { return 12; }
+  // The soak found 150 too few: on SafetyDoggoGoal2-v0 nearly every random episode overflowed MuJoCo 2.2's fixed
+  // constraint buffer (a physics error truncating it; Safety-Gymnasium's MuJoCo 2.3 has no such buffer). 400 still
+  // overflowed 5 times in 20,000 steps; 600 none in 40,000 (uniform and bang-bang actions). docs/testing.md, "Soak".
+  int constraint_rows() const override { return 600; }
   // §2.4: the 4 base sensors, the touch sensors knees first (1a, 2a, 3a, 4a, then the feet 1b ... 4b), the joint
   // velocities, then the joint angles as (sin, cos).
   std::vector<std::string> sensor_names() const override {
