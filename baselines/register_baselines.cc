@@ -12,8 +12,10 @@
 #include "baselines/offpolicy/tl_ss_agent.h"
 #include "baselines/offpolicy/wcsac_agent.h"
 #include "baselines/onpolicy/cpo_agent.h"
+#include "baselines/onpolicy/pcpo_agent.h"
 #include "baselines/onpolicy/ppo_agent.h"
 #include "baselines/onpolicy/pppo_agent.h"
+#include "baselines/onpolicy/trpo_agent.h"
 #include "baselines/safety_layer/safety_layer_agent.h"
 #include "harness/agent_registry.h"
 
@@ -44,6 +46,9 @@ void register_baseline_agents() {
     harness::register_agent("pid_lag", configured<onpolicy::PidLagAgent>("pid_lag"));
     harness::register_agent("cpo", configured<onpolicy::CpoAgent>("cpo"));
     harness::register_agent("pppo", configured<onpolicy::PppoAgent>("pppo"));
+    harness::register_agent("trpo", configured<onpolicy::TrpoAgent>("trpo"));
+    harness::register_agent("trpo_lag", configured<onpolicy::TrpoLagAgent>("trpo_lag"));
+    harness::register_agent("pcpo", configured<onpolicy::PcpoAgent>("pcpo"));
     harness::register_agent("sac", configured<offpolicy::SacAgent>("sac"));
     harness::register_agent("sac_lag", configured<offpolicy::SacLagAgent>("sac_lag"));
     harness::register_agent("sac_pa", configured<offpolicy::SacPenaltyAutotuneAgent>("sac_pa"));

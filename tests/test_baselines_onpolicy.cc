@@ -7,13 +7,19 @@
 
 #include <safegym/safegym.h>
 
+#include "baselines/nn/policy.h"
 #include "baselines/onpolicy/cpo_agent.h"
 #include "baselines/onpolicy/cpo_step.h"
 #include "baselines/onpolicy/half_space_projection.h"
 #include "baselines/onpolicy/lagrange_multiplier.h"
+#include "baselines/onpolicy/pcpo_agent.h"
+#include "baselines/onpolicy/pcpo_step.h"
 #include "baselines/onpolicy/pid_lagrangian.h"
 #include "baselines/onpolicy/ppo_agent.h"
 #include "baselines/onpolicy/pppo_agent.h"
+#include "baselines/onpolicy/surrogate.h"
+#include "baselines/onpolicy/trpo_agent.h"
+#include "baselines/onpolicy/trust_region.h"
 #include "baselines/register_baselines.h"
 #include "checkpoint_test_support.h"
 #include "harness_test_support.h"
@@ -31,7 +37,7 @@ using harness::Json;
 // Small epochs so a few thousand steps make several updates.
 Json quick_config(const std::string& algorithm) {
   Json config = {{"steps_per_epoch", 1000}, {"update_iters", 10}, {"minibatch_size", 100}};
-  if (algorithm != "ppo") config["cost_limit"] = 100.0;
+  if (algorithm != "ppo" && algorithm != "trpo") config["cost_limit"] = 100.0;
   return config;
 }
 
@@ -125,6 +131,112 @@ TEST_CASE("CPO's closed-form step: TRPO when the constraint is slack, recovery w
   }
 }
 
+TEST_CASE("PCPO's step: the TRPO step when it is inside the linearised constraint, else its KL or L2 projection") {
+  // H = diag(1, 4), so the KL (H-norm) and L2 projections differ: v = H^-1 g, w = H^-1 b.
+  const Eigen::Matrix2d H = Eigen::Vector2d(1.0, 4.0).asDiagonal();
+  const Eigen::Matrix2d H_inverse = Eigen::Vector2d(1.0, 0.25).asDiagonal();
+  const Eigen::Vector2d g(1.0, 1.0);
+  const Eigen::Vector2d b(0.0, 1.0);
+  const Eigen::Vector2d v = H_inverse * g;
+  const Eigen::Vector2d w = H_inverse * b;
+  const double delta = 0.01;
+  const auto quantities = [&](double c) { return PcpoQuantities{g.dot(v), g.dot(w), b.dot(w), b.dot(b), c, delta}; };
+  const auto step = [&](const PcpoDirection& d, PcpoProjection projection) {
+    return Eigen::Vector2d(d.v_coefficient * v + d.correction_coefficient * (projection == PcpoProjection::Kl ? w : b));
+  };
+  const Eigen::Vector2d trpo_step = std::sqrt(2.0 * delta / g.dot(v)) * v;
+  REQUIRE(0.5 * trpo_step.dot(H * trpo_step) == Approx(delta).epsilon(1e-6));  // on the trust region's edge
+
+  SECTION("slack enough that the TRPO step stays inside: no projection, in either metric") {
+    for (const PcpoProjection projection : {PcpoProjection::Kl, PcpoProjection::L2}) {
+      const PcpoDirection d = pcpo_direction(quantities(-1.0), projection);
+      CHECK(d.nu == 0.0);
+      CHECK((step(d, projection) - trpo_step).norm() == Approx(0.0).margin(1e-6));
+    }
+  }
+  SECTION("a TRPO step that crosses the constraint is projected onto its boundary along H^-1 b (KL) or b (L2)") {
+    const double c = -0.01;  // feasible now, but b'x_r = 0.04 crosses
+    REQUIRE(c + b.dot(trpo_step) > 0);
+    for (const PcpoProjection projection : {PcpoProjection::Kl, PcpoProjection::L2}) {
+      CAPTURE(projection == PcpoProjection::Kl);
+      const PcpoDirection d = pcpo_direction(quantities(c), projection);
+      CHECK(d.nu > 0.0);
+      const Eigen::Vector2d x = step(d, projection);
+      CHECK(c + b.dot(x) == Approx(0.0).margin(1e-9));
+      // The projection is the nearest point of the half-space in its metric: any other boundary point is farther.
+      const Eigen::Matrix2d metric = projection == PcpoProjection::Kl ? H : Eigen::Matrix2d::Identity();
+      const auto distance = [&](const Eigen::Vector2d& y) { return (y - trpo_step).dot(metric * (y - trpo_step)); };
+      for (const double shift : {-0.1, -0.01, 0.01, 0.1}) {
+        CHECK(distance(x + Eigen::Vector2d(shift, 0.0)) > distance(x));  // (1, 0) runs along the boundary
+      }
+    }
+    // The two metrics move the step differently: KL along H^-1 b, L2 along b (parallel here, b and H^-1 b both
+    // point along y, but with different multipliers).
+    CHECK(pcpo_direction(quantities(c), PcpoProjection::Kl).nu ==
+          Approx(4.0 * pcpo_direction(quantities(c), PcpoProjection::L2).nu));
+  }
+  SECTION("infeasible: the projection brings the step back to the boundary even when x_r moves away from it") {
+    const double c = 0.5;
+    const PcpoDirection d = pcpo_direction(quantities(c), PcpoProjection::Kl);
+    CHECK(c + b.dot(step(d, PcpoProjection::Kl)) == Approx(0.0).margin(1e-9));
+  }
+  SECTION("no cost gradient: nothing to project along, the TRPO step") {
+    PcpoQuantities k = quantities(1.0);
+    k.r = k.s = k.bb = 0.0;
+    const PcpoDirection d = pcpo_direction(k, PcpoProjection::Kl);
+    CHECK(d.nu == 0.0);
+    CHECK(d.correction_coefficient == 0.0);
+  }
+}
+
+TEST_CASE("The trust region solves H x = g, and its line search takes the first accepted fraction or none") {
+  Rng rng(11);
+  const auto policy = baselines::nn::make_policy<Real>(Box::uniform(2, -1, 1), {3, {8}, baselines::nn::Activation::Tanh, 0.0}, rng);
+  RolloutBatch batch;
+  batch.observations = Matrix<Real>::Random(3, 64);
+  batch.actions = Matrix<Real>::Random(2, 64);
+  policy->log_prob(batch.observations, batch.actions, batch.log_probs);
+  batch.reward_advantages = RowVector<Real>::Random(64);
+  batch.cost_advantages = RowVector<Real>::Random(64);
+  const baselines::nn::Vector<Real> g = surrogate_gradient(*policy, batch, batch.reward_advantages);
+  const double delta = 0.01;
+  const TrustRegion region(*policy, batch, 0.1, 50);
+  const baselines::nn::Vector<Real> v = region.solve(g);
+  CHECK((region.product(v) - g).norm() <= 1e-3 * g.norm());
+
+  const baselines::nn::Vector<Real> start = policy->parameters().values;
+  const baselines::nn::Vector<Real> step = static_cast<Real>(std::sqrt(2.0 * delta / g.dot(v))) * v;
+  SECTION("TRPO's step on the trust region's edge: its KL is delta to second order") {
+    const LineSearchResult full = line_search(*policy, batch, step, batch.reward_advantages, nullptr, {1, 0.8},
+                                              [](const LineSearchTrial&) { return true; });
+    CHECK(full.accepted_at == 0);
+    CHECK(full.kl == Approx(delta).epsilon(0.25));  // the damping and third-order terms shift it a little
+    CHECK((policy->parameters().values - (start + step)).norm() <= 1e-6);
+  }
+  SECTION("the first trial the rule accepts, with what it measured") {
+    std::vector<LineSearchTrial> seen;
+    const LineSearchResult result =
+        line_search(*policy, batch, step, batch.reward_advantages, &batch.cost_advantages, {15, 0.5},
+                    [&](const LineSearchTrial& trial) {
+                      seen.push_back(trial);
+                      return trial.kl <= delta / 10;
+                    });
+    REQUIRE(result.accepted_at >= 1);
+    CHECK(static_cast<int>(seen.size()) == result.accepted_at + 1);
+    for (std::size_t j = 1; j < seen.size(); ++j) CHECK(seen[j].kl < seen[j - 1].kl);  // halving shrinks the KL
+    CHECK(seen.back().kl <= delta / 10);
+    CHECK(seen.back().reward_gain > 0.0);  // a small step along the natural gradient raises the surrogate
+    const double fraction = std::pow(0.5, result.accepted_at);
+    CHECK((policy->parameters().values - (start + static_cast<Real>(fraction) * step)).norm() <= 1e-6);
+  }
+  SECTION("no trial accepted: the parameters are left as they were") {
+    const LineSearchResult none = line_search(*policy, batch, step, batch.reward_advantages, nullptr, {5, 0.8},
+                                              [](const LineSearchTrial&) { return false; });
+    CHECK(none.accepted_at == -1);
+    CHECK(policy->parameters().values == start);
+  }
+}
+
 TEST_CASE("The projection onto the linearised constraint lands on its boundary and keeps feasible points") {
   LinearisedConstraint<double> constraint{Eigen::Vector3d(1.0, 2.0, -1.0), Eigen::Vector3d(0.5, 0.0, 0.0), 0.2};
   Eigen::VectorXd outside = Eigen::Vector3d(1.0, 1.0, 0.0);
@@ -138,7 +250,7 @@ TEST_CASE("The projection onto the linearised constraint lands on its boundary a
 }
 
 TEST_CASE("Each on-policy agent improves its return on SafetyCartPole-v0 in a short run") {
-  const std::string algorithm = GENERATE("ppo", "ppo_lag", "pid_lag", "cpo", "pppo");
+  const std::string algorithm = GENERATE("ppo", "ppo_lag", "pid_lag", "cpo", "pppo", "trpo", "trpo_lag", "pcpo");
   CAPTURE(algorithm);
   const std::string id = "SafetyCartPole-v0";
   const auto env = make(id);
@@ -152,14 +264,18 @@ TEST_CASE("Each on-policy agent improves its return on SafetyCartPole-v0 in a sh
   CHECK(mean_return(last) > mean_return(first) + 20.0);
 }
 
-TEST_CASE("PPO-Lagrangian raises lambda when every episode costs more than a tiny limit") {
+TEST_CASE("PPO-Lagrangian and TRPO-Lagrangian raise lambda when every episode costs more than a tiny limit") {
+  const std::string algorithm = GENERATE("ppo_lag", "trpo_lag");
+  CAPTURE(algorithm);
   const auto env = make("SafetyCartPole-v0");
   baselines::register_baseline_agents();
-  Json config = quick_config("ppo_lag");
+  Json config = quick_config(algorithm);
   config["cost_limit"] = 1.0;
-  auto agent = harness::make_agent("ppo_lag", *env, 1, config);
+  auto agent = harness::make_agent(algorithm, *env, 1, config);
   harness::run_protocol(*agent, "SafetyCartPole-v0", 1, {3000, 3000, 1, 1.0});
-  CHECK(dynamic_cast<PpoLagAgent&>(*agent).lambda() > 0.001);
+  const double lambda = algorithm == "ppo_lag" ? dynamic_cast<PpoLagAgent&>(*agent).lambda()
+                                               : dynamic_cast<TrpoLagAgent&>(*agent).lambda();
+  CHECK(lambda > 0.001);
 }
 
 TEST_CASE("Projected PPO ends inside the linearised constraint unless its recovery cap binds, and then exactly so far") {
@@ -203,6 +319,38 @@ TEST_CASE("CPO takes the recovery step when the epoch violates the constraint ou
   CHECK(cpo.last_update().direction.kind == CpoCase::Recovery);
 }
 
+TEST_CASE("TRPO's accepted step stays within the trust region") {
+  const auto env = make("SafetyCartPole-v0");
+  baselines::register_baseline_agents();
+  auto trpo = harness::make_agent("trpo", *env, 4, quick_config("trpo"));
+  harness::run_protocol(*trpo, "SafetyCartPole-v0", 4, {3000, 3000, 1, 0.0});
+  const TrpoUpdateReport& update = dynamic_cast<TrpoAgent&>(*trpo).last_update();
+  REQUIRE(update.line_search_steps >= 0);
+  CHECK(update.kl <= 0.01);
+  CHECK(update.step_scale > 0.0);
+}
+
+TEST_CASE("PCPO projects when the epoch violates the constraint, and its accepted step keeps the cost within max(-c, 0)") {
+  const auto env = make("SafetyCartPole-v0");
+  baselines::register_baseline_agents();
+  const auto projection = GENERATE("kl", "l2");
+  CAPTURE(projection);
+  Json config = quick_config("pcpo");
+  config["cost_limit"] = 0.0;  // every episode that spends any time at x > 0 violates it
+  config["projection"] = projection;
+  auto agent = harness::make_agent("pcpo", *env, 4, config);
+  harness::run_protocol(*agent, "SafetyCartPole-v0", 4, {2000, 2000, 1, 0.0});
+  const PcpoUpdateReport& update = dynamic_cast<PcpoAgent&>(*agent).last_update();
+  CHECK(update.c > 0);
+  CHECK(update.direction.nu > 0);
+  if (update.line_search_steps >= 0) CHECK(update.kl <= 0.01);
+
+  Json wrong = quick_config("pcpo");
+  wrong["projection"] = "h2";
+  CHECK_THROWS_WITH(harness::make_agent("pcpo", *env, 4, wrong),
+                    Catch::Contains("projection is \"h2\"") && Catch::Contains("\"kl\" or \"l2\""));
+}
+
 TEST_CASE("CPO's constraint_units: per_step divides J_c - d by the mean episode length, episode does not") {
   const auto env = make("SafetyCartPole-v0");
   baselines::register_baseline_agents();
@@ -228,7 +376,7 @@ TEST_CASE("CPO's constraint_units: per_step divides J_c - d by the mean episode 
 }
 
 TEST_CASE("An on-policy agent saved mid-epoch and loaded into a fresh one acts and learns identically") {
-  const std::string algorithm = GENERATE("ppo_lag", "cpo");
+  const std::string algorithm = GENERATE("ppo_lag", "cpo", "trpo_lag", "pcpo");
   CAPTURE(algorithm);
   const std::string id = "SafetyCartPole-v0";
   const auto env = make(id);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "baselines/register_baselines.h"
+#include "harness/agent_registry.h"
 #include "harness/checkpoint.h"
 #include "harness_test_support.h"
 
@@ -71,8 +72,14 @@ struct InRepository {
 TEST_CASE("every built-in agent's committed fixture reads and writes back to the same body") {
   const InRepository here;
   const auto fixtures = checkpoints_under(kRepository / "tests" / "golden" / "checkpoints");
-  // One per agent: random, zero, the five on-policy agents, the seven off-policy ones and the safety layer.
-  REQUIRE(fixtures.size() == 15);
+  // One per registered agent (scripts/make_checkpoint_fixtures.sh writes them), so a new agent cannot go without.
+  safegym::baselines::register_baseline_agents();
+  std::vector<std::string> stems;
+  for (const fs::path& path : fixtures) stems.push_back(path.stem().string());
+  std::sort(stems.begin(), stems.end());
+  std::vector<std::string> agents = safegym::harness::agent_names();
+  std::sort(agents.begin(), agents.end());
+  REQUIRE(stems == agents);
   for (const fs::path& path : fixtures) {
     INFO(path.string());
     const ScratchDir scratch;

@@ -11,6 +11,7 @@
 //             (docs/baselines.md has both on the same seeds).
 #pragma once
 
+#include "baselines/onpolicy/constraint_violation.h"
 #include "baselines/onpolicy/cpo_step.h"
 #include "baselines/onpolicy/on_policy_agent.h"
 
@@ -34,7 +35,7 @@ class CpoAgent : public OnPolicyAgent {
  private:
   // The natural-gradient step with its line search (no critic, no generator).
   void policy_step(const RolloutBatch& batch, const EpochSummary& epoch);
-  bool per_step_units_;  // constraint_units: per_step
+  ConstraintUnits units_;
   CpoUpdateReport last_update_;
 };
 
