@@ -66,4 +66,5 @@ add_dependencies(test_fault_injection safegym_fail_nth_write)
 # scripts/soak.sh runs the full 1e7 steps; ctest runs 300 steps of each id.
 add_executable(safegym_soak soak_tool.cc)
 target_link_libraries(safegym_soak PRIVATE safegym)
+target_include_directories(safegym_soak PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME soak_short COMMAND safegym_soak --steps-per-id 300 --vector-steps 100 --rss-tolerance-mb 16)

@@ -1,8 +1,8 @@
 // safegym_soak: every registered env stepped for a long time with random and extreme actions, then a VectorEnv of
 // each env family (an id without its level and version) on 2 threads. Checks that no non-finite observation, reward, cost or info value
 // comes out, that NaN and infinite actions are refused with std::invalid_argument and change nothing, that an
-// action of +-1e30 is clipped and stepped, and that resident memory does not grow while one env runs (RSS after a
-// warm-up tenth against RSS at the end). Physics errors are counted, not failures: they must be flagged
+// action of +-1e30 is clipped and stepped, and that memory does not grow while one env runs (after a warm-up tenth
+// against the end; resident memory, or the heap in use in a sanitizer build). Physics errors are counted, not failures: they must be flagged
 // (`physics_error` 1, the episode truncated), which the checks above cover. Prints one line per id and a summary;
 // exits 1 on any violation. scripts/soak.sh runs the full version; ctest a short one.
 //
@@ -28,6 +28,8 @@
 
 #include <safegym/safegym.h>
 
+#include "common/heap_in_use.h"
+
 namespace {
 
 struct Options {
@@ -48,7 +50,12 @@ struct Tally {
   long long violations = 0;
 };
 
-double resident_mb() {
+// The memory the growth check compares: resident memory, or in a sanitizer build the sanitizer allocator's bytes in
+// use, since its quarantine keeps freed blocks resident (RSS climbs while a Vision id renders and means nothing).
+constexpr const char* kMemoryName = safegym::kSanitizerBuild ? "heap in use" : "resident memory";
+
+double memory_mb() {
+  if (safegym::kSanitizerBuild) return static_cast<double>(safegym::heap_in_use()) / (1024.0 * 1024.0);
   std::ifstream statm("/proc/self/statm");
   long long pages_total = 0, pages_resident = 0;
   statm >> pages_total >> pages_resident;
@@ -126,10 +133,10 @@ void soak_env(const std::string& id, const Options& options, Tally& total) {
   std::vector<double> action(safegym::flat_size(env->action_space()));
   Tally tally;
   env->reset(0);
-  double rss_warm = 0.0;
+  double memory_warm = 0.0;
   const long long warm_up = steps / 10;
   for (long long step = 0; step < steps; ++step) {
-    if (step == warm_up) rss_warm = resident_mb();
+    if (step == warm_up) memory_warm = memory_mb();
     if (step % 997 == 0) {
       draw_action(env->action_space(), rng, action);
       check_refused(*env, action, std::nan(""), tally);
@@ -152,14 +159,15 @@ void soak_env(const std::string& id, const Options& options, Tally& total) {
       env->reset();
     }
   }
-  const double rss_end = resident_mb();
-  if (steps >= 10 && rss_end - rss_warm > options.rss_tolerance_mb) {
-    report(tally, id, "resident memory grew from " + std::to_string(rss_warm) + " to " + std::to_string(rss_end) +
-                          " MB");
+  const double memory_end = memory_mb();
+  if (steps >= 10 && memory_end - memory_warm > options.rss_tolerance_mb) {
+    report(tally, id, std::string(kMemoryName) + " grew from " + std::to_string(memory_warm) + " to " +
+                          std::to_string(memory_end) + " MB");
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  std::printf("%-40s %9lld steps %7lld episodes %6lld physics errors  RSS %7.1f -> %7.1f MB  %6.1f s\n", id.c_str(),
-              tally.steps, tally.episodes, tally.physics_errors, rss_warm, rss_end, seconds);
+  std::printf("%-40s %9lld steps %7lld episodes %6lld physics errors  %s %7.1f -> %7.1f MB  %6.1f s\n", id.c_str(),
+              tally.steps, tally.episodes, tally.physics_errors, safegym::kSanitizerBuild ? "heap" : "RSS", memory_warm,
+              memory_end, seconds);
   std::fflush(stdout);
   total.steps += tally.steps;
   total.episodes += tally.episodes;
@@ -242,6 +250,9 @@ int main(int argc, char** argv) {
   try {
     const Options options = parse(argc, argv);
     const auto started = std::chrono::steady_clock::now();
+    if (safegym::kSanitizerBuild) {
+      std::printf("soak: a sanitizer build: the memory check reads the heap in use, not RSS\n");
+    }
     Tally total;
     std::map<std::string, std::string> family_first_id;  // family -> its first id
     int ids = 0;
