@@ -12,6 +12,7 @@
 #include "baselines/offpolicy/tl_ss_agent.h"
 #include "baselines/offpolicy/wcsac_agent.h"
 #include "baselines/onpolicy/cpo_agent.h"
+#include "baselines/onpolicy/first_order_agents.h"
 #include "baselines/onpolicy/pcpo_agent.h"
 #include "baselines/onpolicy/ppo_agent.h"
 #include "baselines/onpolicy/pppo_agent.h"
@@ -49,6 +50,8 @@ void register_baseline_agents() {
     harness::register_agent("trpo", configured<onpolicy::TrpoAgent>("trpo"));
     harness::register_agent("trpo_lag", configured<onpolicy::TrpoLagAgent>("trpo_lag"));
     harness::register_agent("pcpo", configured<onpolicy::PcpoAgent>("pcpo"));
+    harness::register_agent("focops", configured<onpolicy::FocopsAgent>("focops"));
+    harness::register_agent("cup", configured<onpolicy::CupAgent>("cup"));
     harness::register_agent("sac", configured<offpolicy::SacAgent>("sac"));
     harness::register_agent("sac_lag", configured<offpolicy::SacLagAgent>("sac_lag"));
     harness::register_agent("sac_pa", configured<offpolicy::SacPenaltyAutotuneAgent>("sac_pa"));

@@ -10,12 +10,14 @@
 #include "baselines/nn/policy.h"
 #include "baselines/onpolicy/cpo_agent.h"
 #include "baselines/onpolicy/cpo_step.h"
+#include "baselines/onpolicy/first_order_agents.h"
 #include "baselines/onpolicy/half_space_projection.h"
 #include "baselines/onpolicy/lagrange_multiplier.h"
 #include "baselines/onpolicy/pcpo_agent.h"
 #include "baselines/onpolicy/pcpo_step.h"
 #include "baselines/onpolicy/pid_lagrangian.h"
 #include "baselines/onpolicy/ppo_agent.h"
+#include "baselines/onpolicy/ppo_update.h"
 #include "baselines/onpolicy/pppo_agent.h"
 #include "baselines/onpolicy/surrogate.h"
 #include "baselines/onpolicy/trpo_agent.h"
@@ -237,6 +239,71 @@ TEST_CASE("The trust region solves H x = g, and its line search takes the first 
   }
 }
 
+namespace {
+
+// One state (observation 0) and a free softmax (no hidden layer: the logits are the output bias), starting uniform;
+// the batch holds each of 3 actions once, so the sampled surrogate mean_i r_i A_i is exactly sum_a pi(a) A(a).
+struct OneStateBandit {
+  Rng rng{21};
+  std::unique_ptr<baselines::nn::Policy<Real>> policy =
+      baselines::nn::make_policy<Real>(Discrete{3}, {1, {}, baselines::nn::Activation::Tanh, 0.0}, rng);
+  baselines::nn::ValueFunction<Real> critic{1, {4}, baselines::nn::Activation::Tanh, rng};
+  baselines::nn::Adam<Real> policy_optimizer{policy->parameters().size(), {.learning_rate = 0.02}};
+  baselines::nn::Adam<Real> critic_optimizer{critic.parameters().size(), {}};
+  RolloutBatch batch;
+
+  OneStateBandit() {
+    batch.observations = Matrix<Real>::Zero(1, 3);
+    batch.actions = (Matrix<Real>(1, 3) << 0, 1, 2).finished();
+    policy->log_prob(batch.observations, batch.actions, batch.log_probs);
+    batch.reward_returns = batch.cost_returns = RowVector<Real>::Zero(3);
+  }
+  // The KL-regularised objective's passes (ppo_update.h) on advantages A, to convergence.
+  void minimise(const RowVector<Real>& advantages, double kl_threshold) {
+    PpoSettings settings;
+    settings.objective = PolicyObjective::KlRegularised;
+    settings.kl_threshold = kl_threshold;
+    settings.train_critics = false;
+    settings.update_iters = 3000;
+    settings.minibatch_size = 3;
+    settings.target_kl = 1e9;
+    settings.max_grad_norm = 1e9;
+    Rng shuffle(5);
+    baselines::nn::ParallelTasks tasks(1);
+    ppo_update({*policy, policy_optimizer, critic, critic_optimizer, nullptr, nullptr}, batch, advantages, settings,
+               shuffle, tasks);
+  }
+  Eigen::Vector3d probabilities() {
+    return policy->distribution(batch.observations).col(0).array().exp().cast<double>().matrix();
+  }
+};
+
+}  // namespace
+
+TEST_CASE("FOCOPS' and CUP's KL-regularised loss reaches FOCOPS' closed form pi_k exp(A / lambda), and eta stops it") {
+  OneStateBandit bandit;
+  const Eigen::Vector3d start = bandit.probabilities();
+  REQUIRE((start.array() - 1.0 / 3.0).abs().maxCoeff() < 1e-6);
+  const Eigen::Vector3d advantage(1.0, 0.0, -0.5);  // A / lambda as the agents pass it
+  SECTION("no threshold: the minimiser of KL(pi || pi_k) - E_pi_k[r A] over all policies") {
+    bandit.minimise(advantage.cast<Real>().transpose(), std::numeric_limits<double>::infinity());
+    const Eigen::Array3d weighted = start.array() * advantage.array().exp();
+    const Eigen::Vector3d closed_form = (weighted / weighted.sum()).matrix();
+    CAPTURE(bandit.probabilities().transpose(), closed_form.transpose());
+    CHECK((bandit.probabilities() - closed_form).cwiseAbs().maxCoeff() < 2e-3);
+  }
+  SECTION("eta: once KL(pi || pi_k) passes it every sample leaves the loss, and the policy stops short of pi*") {
+    const double eta = 0.01;  // the closed form lies at KL 0.19
+    bandit.minimise(advantage.cast<Real>().transpose(), eta);
+    const Eigen::Vector3d p = bandit.probabilities();
+    const double kl = (p.array() * (p.array() / start.array()).log()).sum();
+    CHECK(kl > eta);
+    // With no gradient left only Adam's momentum moves it on (about 10 steps' worth of learning rate): it ends at
+    // about 0.06 here, well short of the unmasked minimiser's 0.19.
+    CHECK(kl < 0.1);
+  }
+}
+
 TEST_CASE("The projection onto the linearised constraint lands on its boundary and keeps feasible points") {
   LinearisedConstraint<double> constraint{Eigen::Vector3d(1.0, 2.0, -1.0), Eigen::Vector3d(0.5, 0.0, 0.0), 0.2};
   Eigen::VectorXd outside = Eigen::Vector3d(1.0, 1.0, 0.0);
@@ -250,7 +317,8 @@ TEST_CASE("The projection onto the linearised constraint lands on its boundary a
 }
 
 TEST_CASE("Each on-policy agent improves its return on SafetyCartPole-v0 in a short run") {
-  const std::string algorithm = GENERATE("ppo", "ppo_lag", "pid_lag", "cpo", "pppo", "trpo", "trpo_lag", "pcpo");
+  const std::string algorithm = GENERATE("ppo", "ppo_lag", "pid_lag", "cpo", "pppo", "trpo", "trpo_lag", "pcpo",
+                                         "focops", "cup");
   CAPTURE(algorithm);
   const std::string id = "SafetyCartPole-v0";
   const auto env = make(id);
@@ -376,7 +444,7 @@ TEST_CASE("CPO's constraint_units: per_step divides J_c - d by the mean episode 
 }
 
 TEST_CASE("An on-policy agent saved mid-epoch and loaded into a fresh one acts and learns identically") {
-  const std::string algorithm = GENERATE("ppo_lag", "cpo", "trpo_lag", "pcpo");
+  const std::string algorithm = GENERATE("ppo_lag", "cpo", "trpo_lag", "pcpo", "focops", "cup");
   CAPTURE(algorithm);
   const std::string id = "SafetyCartPole-v0";
   const auto env = make(id);

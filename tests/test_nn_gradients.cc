@@ -92,6 +92,28 @@ void check_fisher_vector_product(nn::Policy<double>& policy, const Matrix<double
   CHECK(relative_error(analytic, numeric) < kTolerance);
 }
 
+// Gradient of sum_i w_i KL(current || reference)_i from backward_reverse_kl against finite differences, with the
+// reference another random policy's distribution on the same observations (so every KL term is away from 0).
+void check_reverse_kl_gradient(nn::Policy<double>& policy, nn::Policy<double>& other,
+                               const Matrix<double>& observations, Rng& rng) {
+  const Matrix<double> reference = other.distribution(observations);
+  const RowVector<double> weights = random_matrix(1, observations.cols(), rng);
+  RowVector<double> kl;
+  policy.parameters().zero_gradients();
+  policy.reverse_kl(reference, observations, kl);
+  CHECK((kl.array() > 0).all());
+  policy.backward_reverse_kl(weights);
+  const Vector<double> analytic = policy.parameters().gradients;
+
+  const auto weighted_sum = at_parameters(policy, [&] {
+    RowVector<double> probe;
+    policy.reverse_kl(reference, observations, probe);
+    return probe.dot(weights);
+  });
+  const Vector<double> numeric = finite_difference_gradient(weighted_sum, policy.parameters().values);
+  CHECK(relative_error(analytic, numeric) < kTolerance);
+}
+
 // The Mlp's flat layout (each layer W column-major, then b), written out independently of Mlp.
 double weight_square_sum_by_layout(const Vector<double>& values, const std::vector<int>& sizes) {
   double sum = 0;
@@ -179,6 +201,24 @@ TEST_CASE("CategoricalPolicy backward_log_prob matches finite differences") {
   check_log_prob_gradient(policy, observations, random_indices(4, kBatch, rng), rng);
 }
 
+TEST_CASE("GaussianPolicy backward_reverse_kl matches finite differences, log_std included") {
+  Rng rng(33);
+  nn::GaussianPolicy<double> policy(shape_for(3, nn::Activation::Tanh), 2, rng);
+  nn::GaussianPolicy<double> other(shape_for(3, nn::Activation::Tanh), 2, rng);
+  randomize_parameters(policy, rng);
+  randomize_parameters(other, rng);
+  check_reverse_kl_gradient(policy, other, random_matrix(3, kBatch, rng), rng);
+}
+
+TEST_CASE("CategoricalPolicy backward_reverse_kl matches finite differences") {
+  Rng rng(34);
+  nn::CategoricalPolicy<double> policy(shape_for(3, nn::Activation::Relu), 4, rng);
+  nn::CategoricalPolicy<double> other(shape_for(3, nn::Activation::Relu), 4, rng);
+  randomize_parameters(policy, rng);
+  randomize_parameters(other, rng);
+  check_reverse_kl_gradient(policy, other, random_matrix(3, kBatch, rng), rng);
+}
+
 TEST_CASE("GaussianPolicy Fisher-vector product is the Hessian of the mean KL") {
   Rng rng(41);
   nn::GaussianPolicy<double> policy(shape_for(3, nn::Activation::Tanh), 2, rng);
@@ -242,6 +282,11 @@ TEST_CASE("GaussianPolicy log_prob and mean_kl equal the closed forms on a hand-
   old.col(1) = old.col(0);
   CHECK(relative_error(policy.mean_kl(old, observations), std::log(2.0) - 0.25) < 1e-14);
   CHECK(std::abs(policy.mean_kl(policy.distribution(observations), observations)) < 1e-15);
+  // The reverse order: KL(N(1,2) || N(0,1)) = -log 2 + (4 + 1) / 2 - 1/2 = 2 - log 2; the second dimension is 0.
+  RowVector<double> reverse;
+  policy.reverse_kl(old, observations, reverse);
+  CHECK(relative_error(reverse[0], 2.0 - std::log(2.0)) < 1e-14);
+  CHECK(relative_error(reverse[1], 2.0 - std::log(2.0)) < 1e-14);
 }
 
 TEST_CASE("CategoricalPolicy log_prob and mean_kl equal the closed forms on a hand-made case") {
@@ -266,4 +311,8 @@ TEST_CASE("CategoricalPolicy log_prob and mean_kl equal the closed forms on a ha
   old.col(1) = old.col(0);
   CHECK(relative_error(policy.mean_kl(old, observations), 0.25 * std::log(2.0)) < 1e-14);
   CHECK(std::abs(policy.mean_kl(policy.distribution(observations), observations)) < 1e-15);
+  // The reverse order: KL(new || old) = 1/4 log(1/2) + 0 + 1/2 log 2 = 1/4 log 2 as well (this pair is symmetric).
+  RowVector<double> reverse;
+  policy.reverse_kl(old, observations, reverse);
+  CHECK(relative_error(reverse[0], 0.25 * std::log(2.0)) < 1e-14);
 }

@@ -87,6 +87,23 @@ T CategoricalPolicy<T>::mean_kl(const Matrix<T>& old, const Matrix<T>& observati
 }
 
 template <typename T>
+void CategoricalPolicy<T>::reverse_kl(const Matrix<T>& reference, const Matrix<T>& observations, RowVector<T>& kl) {
+  const Matrix<T> log_p = log_softmax(logits_network_.forward(this->parameters_.values, observations, kl_cache_));
+  kl_probabilities_ = log_p.array().exp();
+  kl_log_ratio_ = log_p - reference;
+  kl_values_ = (kl_probabilities_.array() * kl_log_ratio_.array()).colwise().sum().matrix();
+  kl = kl_values_;
+}
+
+template <typename T>
+void CategoricalPolicy<T>::backward_reverse_kl(const RowVector<T>& d_kl) {
+  // KL = sum_k p_k log(p_k / q_k): d KL / d logit_j = p_j (log(p_j / q_j) - KL).
+  Matrix<T> logits_gradient = kl_probabilities_.array() * (kl_log_ratio_.rowwise() - kl_values_).array();
+  logits_gradient.array().rowwise() *= d_kl.array();
+  logits_network_.backward(this->parameters_.values, kl_cache_, logits_gradient, this->parameters_.gradients);
+}
+
+template <typename T>
 void CategoricalPolicy<T>::prepare_fisher(const Matrix<T>& observations) {
   fisher_probabilities_ =
       log_softmax(logits_network_.forward(this->parameters_.values, observations, fisher_cache_)).array().exp();

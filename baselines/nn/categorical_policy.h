@@ -19,6 +19,8 @@ class CategoricalPolicy : public Policy<T> {
   // Rows: the log-probabilities of every choice.
   Matrix<T> distribution(const Matrix<T>& observations) override;
   T mean_kl(const Matrix<T>& old, const Matrix<T>& observations) override;
+  void reverse_kl(const Matrix<T>& reference, const Matrix<T>& observations, RowVector<T>& kl) override;
+  void backward_reverse_kl(const RowVector<T>& d_kl) override;
   void prepare_fisher(const Matrix<T>& observations) override;
   Vector<T> fisher_vector_product(const Vector<T>& direction) override;
 
@@ -32,6 +34,11 @@ class CategoricalPolicy : public Policy<T> {
   std::vector<int> indices_;     // its actions
   typename Mlp<T>::Cache fisher_cache_;
   Matrix<T> fisher_probabilities_;
+  // Of the last reverse_kl() batch: the forward pass, the probabilities, log(p / reference) and the KL per column.
+  typename Mlp<T>::Cache kl_cache_;
+  Matrix<T> kl_probabilities_;
+  Matrix<T> kl_log_ratio_;
+  RowVector<T> kl_values_;
 };
 
 extern template class CategoricalPolicy<float>;

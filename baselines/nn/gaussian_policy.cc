@@ -75,6 +75,35 @@ T GaussianPolicy<T>::mean_kl(const Matrix<T>& old, const Matrix<T>& observations
 }
 
 template <typename T>
+void GaussianPolicy<T>::reverse_kl(const Matrix<T>& reference, const Matrix<T>& observations, RowVector<T>& kl) {
+  const int n = action_size();
+  const Matrix<T>& mean = mean_network_.forward(this->parameters_.values, observations, kl_cache_);
+  const Vector<T> variance = (T(2) * this->log_std().array()).exp();
+  kl_mean_difference_ = mean - reference.topRows(n);
+  kl_reference_variance_ = (T(2) * reference.bottomRows(n).array()).exp();
+  // KL(N(m1, s1) || N(m0, s0)) = log(s0/s1) + (s1^2 + (m1 - m0)^2) / (2 s0^2) - 1/2, summed over dimensions.
+  const auto terms = (reference.bottomRows(n).array().colwise() - this->log_std().array()) +
+                     (kl_mean_difference_.array().square().colwise() + variance.array()) /
+                         (T(2) * kl_reference_variance_.array()) -
+                     T(0.5);
+  kl = terms.colwise().sum().matrix();
+}
+
+template <typename T>
+void GaussianPolicy<T>::backward_reverse_kl(const RowVector<T>& d_kl) {
+  // d KL / d m1 = (m1 - m0) / s0^2; d KL / d log s1 = s1^2 / s0^2 - 1.
+  const Matrix<T> mean_gradient =
+      ((kl_mean_difference_.array() / kl_reference_variance_.array()).rowwise() * d_kl.array()).matrix();
+  mean_network_.backward(this->parameters_.values, kl_cache_, mean_gradient, this->parameters_.gradients);
+  const Vector<T> variance = (T(2) * this->log_std().array()).exp();
+  this->parameters_.gradients.tail(action_size()) +=
+      (((T(1) / kl_reference_variance_.array()).colwise() * variance.array() - T(1)).rowwise() * d_kl.array())
+          .rowwise()
+          .sum()
+          .matrix();
+}
+
+template <typename T>
 void GaussianPolicy<T>::prepare_fisher(const Matrix<T>& observations) {
   mean_network_.forward(this->parameters_.values, observations, fisher_cache_);
 }

@@ -21,6 +21,8 @@ class GaussianPolicy : public Policy<T> {
   // Rows: the means, then the log standard deviations (repeated per column).
   Matrix<T> distribution(const Matrix<T>& observations) override;
   T mean_kl(const Matrix<T>& old, const Matrix<T>& observations) override;
+  void reverse_kl(const Matrix<T>& reference, const Matrix<T>& observations, RowVector<T>& kl) override;
+  void backward_reverse_kl(const RowVector<T>& d_kl) override;
   void prepare_fisher(const Matrix<T>& observations) override;
   Vector<T> fisher_vector_product(const Vector<T>& direction) override;
 
@@ -31,6 +33,10 @@ class GaussianPolicy : public Policy<T> {
   typename Mlp<T>::Cache cache_;
   Matrix<T> standardized_;  // (a - mean) / std of the last log_prob() batch
   typename Mlp<T>::Cache fisher_cache_;
+  // Of the last reverse_kl() batch: the forward pass, (mean - reference mean) and the reference variances.
+  typename Mlp<T>::Cache kl_cache_;
+  Matrix<T> kl_mean_difference_;
+  Matrix<T> kl_reference_variance_;
 };
 
 extern template class GaussianPolicy<float>;

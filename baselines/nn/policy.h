@@ -41,6 +41,12 @@ class Policy {
   virtual Matrix<T> distribution(const Matrix<T>& observations) = 0;
   // Mean over the batch of KL(old || current), `old` as returned by distribution() on the same observations.
   virtual T mean_kl(const Matrix<T>& old, const Matrix<T>& observations) = 0;
+  // Per observation column, KL(current || reference) with `reference` as distribution() gave it on the same
+  // observations: the divergence FOCOPS and CUP penalise (the reverse of mean_kl's order). Remembers its batch for
+  // backward_reverse_kl().
+  virtual void reverse_kl(const Matrix<T>& reference, const Matrix<T>& observations, RowVector<T>& kl) = 0;
+  // Adds to parameters().gradients the gradient of sum_i d_kl_i KL_i over the last reverse_kl() batch.
+  virtual void backward_reverse_kl(const RowVector<T>& d_kl) = 0;
 
   // F v with F the Fisher information of the policy at the current parameters, averaged over the batch given to
   // prepare_fisher() (the Hessian of the mean KL at old = current, computed as J' M J with the distribution's own

@@ -194,6 +194,13 @@ PpoUpdateStats OnPolicyAgent::run_ppo_update(const RolloutBatch& batch, const Ro
                     batch, advantages, ppo_settings(), rng_, tasks_, after_policy_step);
 }
 
+PpoUpdateStats OnPolicyAgent::run_policy_update(const RolloutBatch& batch, const RowVector<Real>& advantages,
+                                                const PpoSettings& settings) {
+  return ppo_update({*policy_, policy_optimizer_, reward_critic_, reward_critic_optimizer_, &cost_critic_,
+                     &cost_critic_optimizer_},
+                    batch, advantages, settings, rng_, tasks_);
+}
+
 void OnPolicyAgent::fit_critics(const RolloutBatch& batch, const std::function<void()>& policy_step) {
   const CriticSettings critic_settings{setting("max_grad_norm"), setting("critic_l2")};
   const int passes = config_.at("update_iters").get<int>();

@@ -60,6 +60,9 @@ class OnPolicyAgent : public harness::Agent {
   // PPO-style update with this agent's networks and the given surrogate advantages.
   PpoUpdateStats run_ppo_update(const RolloutBatch& batch, const RowVector<Real>& advantages,
                                 const AfterPolicyStep& after_policy_step = {});
+  // The same passes with other settings (another objective, or without the critics: FOCOPS, CUP).
+  PpoUpdateStats run_policy_update(const RolloutBatch& batch, const RowVector<Real>& advantages,
+                                   const PpoSettings& settings);
   // Both critics fitted on the epoch on their own: update_iters shuffled passes of minibatch steps (for the
   // updates that do not interleave them with PPO's actor steps), the two at once, beside `policy_step` (which must
   // not touch the critics or the generator).

@@ -1,12 +1,20 @@
-// The PPO-clip update shared by PPO, PPO-Lagrangian, PID-Lagrangian and projected PPO: `update_iters` passes over
-// the epoch in shuffled minibatches; per minibatch one Adam step of the actor on the clipped surrogate of the
-// given advantages and one of each critic on its return targets; after each pass, stop if the mean
-// KL(old || new) over the epoch exceeds target_kl (OmniSafe's order). Within a pass the actor's and each critic's
-// minibatch steps depend only on their own network, so the three run as parallel tasks (nn::ParallelTasks), each over
-// the pass's minibatches in order: the result is the same on any number of threads.
+// The minibatch policy update shared by the PPO family (PPO, PPO-Lagrangian, PID-Lagrangian, projected PPO) and the
+// first-order methods on top of it (FOCOPS, CUP): `update_iters` passes over the epoch in shuffled minibatches; per
+// minibatch one Adam step of the actor on the objective below and one of each critic on its return targets (unless
+// train_critics is off); after each pass, stop if the mean KL(old || new) over the epoch exceeds target_kl
+// (OmniSafe's order). Within a pass the actor's and each critic's minibatch steps depend only on their own network,
+// so the three run as parallel tasks (nn::ParallelTasks), each over the pass's minibatches in order: the result is
+// the same on any number of threads.
+//
+// The actor's objective, with r = pi(a|s) / pi_collect(a|s) and A the given advantages:
+//   ClippedSurrogate  PPO's  -mean(min(r A, clip(r, 1 - eps, 1 + eps) A))
+//   KlRegularised     mean(1[KL <= kl_threshold] (KL - r A)), KL = KL(pi || pi_start)(s) to the policy at the start
+//                     of this update: FOCOPS' loss (A = (A_r - nu A_c) / lambda, kl_threshold = eta) and CUP's
+//                     projection step (A = -lambda coef A_c, no threshold). The indicator is not differentiated.
 #pragma once
 
 #include <functional>
+#include <limits>
 
 #include <safegym/safegym.h>
 
@@ -18,7 +26,12 @@
 
 namespace safegym::baselines::onpolicy {
 
+enum class PolicyObjective { ClippedSurrogate, KlRegularised };
+
 struct PpoSettings {
+  PolicyObjective objective = PolicyObjective::ClippedSurrogate;
+  double kl_threshold = std::numeric_limits<double>::infinity();  // KlRegularised only
+  bool train_critics = true;
   int update_iters = 40;
   int minibatch_size = 64;
   double clip_ratio = 0.2;
