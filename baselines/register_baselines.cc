@@ -11,6 +11,7 @@
 #include "baselines/offpolicy/sac_pa_agent.h"
 #include "baselines/offpolicy/tl_ss_agent.h"
 #include "baselines/offpolicy/wcsac_agent.h"
+#include "baselines/onpolicy/adapted_ppo_agents.h"
 #include "baselines/onpolicy/cpo_agent.h"
 #include "baselines/onpolicy/first_order_agents.h"
 #include "baselines/onpolicy/pcpo_agent.h"
@@ -52,6 +53,9 @@ void register_baseline_agents() {
     harness::register_agent("pcpo", configured<onpolicy::PcpoAgent>("pcpo"));
     harness::register_agent("focops", configured<onpolicy::FocopsAgent>("focops"));
     harness::register_agent("cup", configured<onpolicy::CupAgent>("cup"));
+    harness::register_agent("ppo_saute", configured<onpolicy::PpoSauteAgent>("ppo_saute"));
+    harness::register_agent("ppo_early_terminated",
+                            configured<onpolicy::PpoEarlyTerminatedAgent>("ppo_early_terminated"));
     harness::register_agent("sac", configured<offpolicy::SacAgent>("sac"));
     harness::register_agent("sac_lag", configured<offpolicy::SacLagAgent>("sac_lag"));
     harness::register_agent("sac_pa", configured<offpolicy::SacPenaltyAutotuneAgent>("sac_pa"));

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "harness/episode_adapter.h"
 #include "harness/state_archive.h"
 #include "harness/state_stream.h"
 
@@ -86,6 +88,9 @@ class Agent {
   void load(StateReader& in) { load_state(in, *this); }
   // Supervised agents (TL-SS) only: what the record reports beside the metrics. None for every other agent.
   virtual std::optional<SupervisionReport> supervision() const { return std::nullopt; }
+  // Agents that see the task through an adapter (harness/episode_adapter.h: Saute, early termination) return a fresh
+  // one with `slots` slots; the harness makes one for the training envs and one per evaluation. None by default.
+  virtual std::unique_ptr<EpisodeAdapter> make_episode_adapter(int /*slots*/) const { return nullptr; }
 
   // One env: act_batch() and observe_batch() with a batch of one row.
   std::span<const double> act(std::span<const double> obs, ActMode mode) { return act_batch(obs, 1, mode); }

@@ -38,8 +38,24 @@ bool is_failure(const EnvSpec& spec, double episode_cost) { return spec.hard_con
 
 Evaluation evaluate_policy(Agent& agent, Env& env, const std::vector<std::uint64_t>& seeds, long long step) {
   Evaluation evaluation{step, {}};
+  // With an episode adapter the agent acts on the env's observation and the adapter's values after it; the episode
+  // still runs to the env's own end.
+  const std::unique_ptr<EpisodeAdapter> adapter = agent.make_episode_adapter(1);
+  std::vector<double> adapted;
+  const auto view = [&](std::span<const double> obs, bool first, double reward, double cost) {
+    if (!adapter) return obs;
+    adapted.resize(obs.size() + adapter->extra_observation_size());
+    std::copy(obs.begin(), obs.end(), adapted.begin());
+    const std::span<double> extra = std::span<double>(adapted).subspan(obs.size());
+    if (first) {
+      adapter->reset(0, extra);
+    } else {
+      adapter->step(0, reward, cost, extra);
+    }
+    return std::span<const double>(adapted);
+  };
   for (const std::uint64_t seed : seeds) {
-    std::span<const double> obs = env.reset(seed).obs;
+    std::span<const double> obs = view(env.reset(seed).obs, true, 0.0, 0.0);
     EpisodeLog episode;
     while (!episode.terminated && !episode.truncated) {
       const Step result = env.step(agent.act(obs, ActMode::Evaluation));
@@ -48,7 +64,7 @@ Evaluation evaluate_policy(Agent& agent, Env& env, const std::vector<std::uint64
       ++episode.length;
       episode.terminated = result.terminated;
       episode.truncated = result.truncated;
-      obs = result.obs;
+      obs = view(result.obs, false, result.reward, result.cost);
     }
     episode.failure = is_failure(env.spec(), episode.cost);
     evaluation.episodes.push_back(episode);
@@ -64,16 +80,28 @@ Evaluation evaluate_policy_batch(Agent& agent, VectorEnv& envs, const std::vecto
                                 std::to_string(count) + " envs");
   }
   const std::size_t obs_dim = envs.obs_dim();
-  std::vector<double> obs(obs_dim * static_cast<std::size_t>(count));
+  // With an episode adapter, each row is the env's observation and the adapter's values after it.
+  const std::unique_ptr<EpisodeAdapter> adapter = agent.make_episode_adapter(count);
+  const std::size_t extra_size = adapter ? adapter->extra_observation_size() : 0;
+  const std::size_t row = obs_dim + extra_size;
+  std::vector<double> obs(row * static_cast<std::size_t>(count));
+  const auto extra = [&](int k) {
+    return std::span<double>(obs).subspan(static_cast<std::size_t>(k) * row + obs_dim, extra_size);
+  };
   for (int k = 0; k < count; ++k) {
     const std::span<const double> first = envs.reset_one(k, seeds[static_cast<std::size_t>(k)]);
-    std::copy(first.begin(), first.end(), obs.begin() + static_cast<std::ptrdiff_t>(k * obs_dim));
+    std::copy(first.begin(), first.end(), obs.begin() + static_cast<std::ptrdiff_t>(k * row));
+    if (adapter) adapter->reset(k, extra(k));
   }
   Evaluation evaluation{step, std::vector<EpisodeLog>(static_cast<std::size_t>(count))};
   int running = count;
   while (running > 0) {
     const VectorStep result = envs.step(agent.act_batch(obs, count, ActMode::Evaluation));
-    std::copy(result.obs.begin(), result.obs.end(), obs.begin());
+    for (int k = 0; k < count; ++k) {
+      const std::span<const double> next = result.obs.subspan(static_cast<std::size_t>(k) * obs_dim, obs_dim);
+      std::copy(next.begin(), next.end(), obs.begin() + static_cast<std::ptrdiff_t>(k * row));
+      if (adapter) adapter->step(k, result.reward[k], result.cost[k], extra(k));
+    }
     for (int k = 0; k < count; ++k) {
       EpisodeLog& episode = evaluation.episodes[static_cast<std::size_t>(k)];
       if (episode.terminated || episode.truncated) continue;

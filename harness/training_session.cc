@@ -35,6 +35,12 @@ void lap(std::chrono::steady_clock::time_point& since, double& total) {
   since = now;
 }
 
+// Row `env` of a batch of rows of `stride` values, from `offset` on.
+std::span<double> row_part(std::vector<double>& rows, std::size_t stride, int env, std::size_t offset,
+                           std::size_t count) {
+  return std::span<double>(rows).subspan(static_cast<std::size_t>(env) * stride + offset, count);
+}
+
 }  // namespace
 
 TrainingSession::TrainingSession(Agent& agent, std::string env_id, std::uint64_t seed, const Protocol& protocol,
@@ -63,10 +69,13 @@ TrainingSession::TrainingSession(Agent& agent, std::string env_id, std::uint64_t
     throw std::runtime_error("the saved training state has " + std::to_string(state_.episodes.size()) +
                              " envs, the protocol " + std::to_string(num_envs));
   }
-  const std::size_t obs_dim = train_envs_->obs_dim();
-  obs_.resize(obs_dim * num_envs);
-  next_obs_.resize(obs_dim * num_envs);
+  adapter_ = agent_.make_episode_adapter(num_envs);
+  agent_obs_dim_ = train_envs_->obs_dim() + (adapter_ ? adapter_->extra_observation_size() : 0);
+  obs_.resize(agent_obs_dim_ * num_envs);
+  next_obs_.resize(agent_obs_dim_ * num_envs);
   actions_.resize(train_envs_->act_dim() * num_envs);
+  rewards_.resize(static_cast<std::size_t>(num_envs));
+  terminated_.resize(static_cast<std::size_t>(num_envs));
   for (int env = 0; env < num_envs; ++env) {
     if (state_.episodes[static_cast<std::size_t>(env)].running) replay_episode(env);
   }
@@ -107,7 +116,9 @@ void TrainingSession::start_episodes() {
     episode.log = EpisodeLog{};
     episode.actions.clear();
     episode.last_obs.assign(obs.begin(), obs.end());
-    std::copy(obs.begin(), obs.end(), obs_.begin() + static_cast<std::ptrdiff_t>(env * obs_dim));
+    std::copy(obs.begin(), obs.end(), row_part(obs_, agent_obs_dim_, static_cast<int>(env), 0, obs_dim).begin());
+    if (adapter_) adapter_->reset(static_cast<int>(env), row_part(obs_, agent_obs_dim_, static_cast<int>(env), obs_dim,
+                                                                  agent_obs_dim_ - obs_dim));
   }
 }
 
@@ -122,8 +133,15 @@ void TrainingSession::replay_episode(int env) {
                              " action values for " + std::to_string(saved.log.length) + " steps of " +
                              std::to_string(action_size) + " on " + env_id_);
   }
+  const std::size_t obs_dim = train_envs_->obs_dim();
+  const std::span<double> extra = row_part(obs_, agent_obs_dim_, env, obs_dim, agent_obs_dim_ - obs_dim);
+  // The adapter's state of this env is rebuilt from the same steps.
+  if (adapter_) adapter_->reset(env, extra);
   for (std::size_t step = 0; step < steps; ++step) {
-    obs = replayed.step(std::span<const double>(saved.actions).subspan(step * action_size, action_size)).obs;
+    const Step result =
+        replayed.step(std::span<const double>(saved.actions).subspan(step * action_size, action_size));
+    if (adapter_) adapter_->step(env, result.reward, result.cost, extra);
+    obs = result.obs;
   }
   if (!same_bits(obs, saved.last_obs)) {
     throw std::runtime_error("replaying the unfinished training episode " + std::to_string(saved.index) + " of " +
@@ -131,8 +149,7 @@ void TrainingSession::replay_episode(int env) {
                              " steps) does not reach the saved observation: the checkpoint was written by a build "
                              "whose env behaves differently; it cannot be resumed here");
   }
-  const std::size_t obs_dim = train_envs_->obs_dim();
-  std::copy(obs.begin(), obs.end(), obs_.begin() + static_cast<std::ptrdiff_t>(env) * static_cast<std::ptrdiff_t>(obs_dim));
+  std::copy(obs.begin(), obs.end(), row_part(obs_, agent_obs_dim_, env, 0, obs_dim).begin());
 }
 
 void TrainingSession::training_step(const ProgressCallback& progress) {
@@ -150,11 +167,29 @@ void TrainingSession::training_step(const ProgressCallback& progress) {
   lap(since, timing_.acting);
 
   const VectorStep result = train_envs_->step(actions_);
-  std::copy(result.obs.begin(), result.obs.end(), next_obs_.begin());
+  std::span<const double> rewards = result.reward;
+  std::span<const std::uint8_t> terminated = result.terminated;
+  if (!adapter_) {
+    std::copy(result.obs.begin(), result.obs.end(), next_obs_.begin());
+  } else {
+    // The agent's view: the env's observation with the adapter's values after it, its reward and termination.
+    for (int env = 0; env < num_envs; ++env) {
+      const std::size_t e = static_cast<std::size_t>(env);
+      const std::span<const double> env_obs = result.obs.subspan(e * obs_dim, obs_dim);
+      std::copy(env_obs.begin(), env_obs.end(), row_part(next_obs_, agent_obs_dim_, env, 0, obs_dim).begin());
+      const EpisodeAdapter::Outcome outcome =
+          adapter_->step(env, result.reward[e], result.cost[e],
+                         row_part(next_obs_, agent_obs_dim_, env, obs_dim, agent_obs_dim_ - obs_dim));
+      rewards_[e] = outcome.reward;
+      terminated_[e] = result.terminated[e] != 0 || outcome.terminate ? 1 : 0;
+    }
+    rewards = rewards_;
+    terminated = terminated_;
+  }
   lap(since, timing_.env);
 
-  agent_.observe_batch(TransitionBatch{num_envs, obs_, actions_, result.reward, result.cost, result.terminated,
-                                       result.truncated, next_obs_});
+  agent_.observe_batch(
+      TransitionBatch{num_envs, obs_, actions_, rewards, result.cost, terminated, result.truncated, next_obs_});
   lap(since, timing_.observing);
 
   const long long steps_before = log.training_steps;
@@ -168,10 +203,10 @@ void TrainingSession::training_step(const ProgressCallback& progress) {
     episode.log.episode_return += result.reward[e];
     episode.log.cost += result.cost[e];
     ++episode.log.length;
-    const std::span<const double> next = std::span<const double>(next_obs_).subspan(e * obs_dim, obs_dim);
+    const std::span<const double> next = result.obs.subspan(e * obs_dim, obs_dim);
     episode.last_obs.assign(next.begin(), next.end());
-    if (result.terminated[e] || result.truncated[e]) {
-      episode.log.terminated = result.terminated[e] != 0;
+    if (terminated[e] || result.truncated[e]) {
+      episode.log.terminated = terminated[e] != 0;
       episode.log.truncated = result.truncated[e] != 0;
       episode.log.failure = is_failure(train_envs_->spec(), episode.log.cost);
       episode.log.end_step = log.training_steps;

@@ -89,10 +89,17 @@ class TrainingSession {
   std::vector<std::uint64_t> eval_seeds_;
   TrainingState state_;
   SessionTiming timing_;
-  // One vector step's batch: the observations acted on, the actions, and what the step returned.
+  // The agent's episode adapter (harness/episode_adapter.h), if it has one, and the agent's observation size: the
+  // env's plus the adapter's extra values, which follow the env's in every row of obs_ and next_obs_.
+  std::unique_ptr<EpisodeAdapter> adapter_;
+  std::size_t agent_obs_dim_ = 0;
+  // One vector step's batch: the observations acted on, the actions, and what the step returned (with an adapter,
+  // the reward and termination the agent learns from).
   std::vector<double> obs_;
   std::vector<double> actions_;
   std::vector<double> next_obs_;
+  std::vector<double> rewards_;
+  std::vector<std::uint8_t> terminated_;
 };
 
 }  // namespace safegym::harness

@@ -28,7 +28,10 @@ train() {  # AGENT FLAGS...
 
 train random
 train zero
-for agent in ppo ppo_lag pid_lag cpo pppo trpo trpo_lag pcpo focops cup; do train "$agent" "${on_policy[@]}"; done
+for agent in ppo ppo_lag pid_lag cpo pppo trpo trpo_lag pcpo focops cup ppo_early_terminated; do
+  train "$agent" "${on_policy[@]}"
+done
+train ppo_saute "${on_policy[@]}" --set cost_limit=1  # the hovership's limit is 0, and Saute's budget must be > 0
 for agent in sac sac_lag sac_pa wcsac wcsac_plus lss; do train "$agent" "${off_policy[@]}"; done
 train tl_ss "${off_policy[@]}" --set "supervisor_checkpoint=tests/golden/checkpoints/lss.sgckpt"
 train safety_layer --set pretrain_steps=200 --set "model_hidden_sizes=[8, 8]" --set model_epochs=2 \

@@ -8,8 +8,10 @@
 #include <safegym/safegym.h>
 
 #include "baselines/nn/policy.h"
+#include "baselines/onpolicy/adapted_ppo_agents.h"
 #include "baselines/onpolicy/cpo_agent.h"
 #include "baselines/onpolicy/cpo_step.h"
+#include "baselines/onpolicy/episode_adapters.h"
 #include "baselines/onpolicy/first_order_agents.h"
 #include "baselines/onpolicy/half_space_projection.h"
 #include "baselines/onpolicy/lagrange_multiplier.h"
@@ -40,6 +42,7 @@ using harness::Json;
 Json quick_config(const std::string& algorithm) {
   Json config = {{"steps_per_epoch", 1000}, {"update_iters", 10}, {"minibatch_size", 100}};
   if (algorithm != "ppo" && algorithm != "trpo") config["cost_limit"] = 100.0;
+  if (algorithm == "ppo_early_terminated") config["cost_limit"] = 150.0;  // cuts CartPole's costlier episodes only
   return config;
 }
 
@@ -304,6 +307,87 @@ TEST_CASE("FOCOPS' and CUP's KL-regularised loss reaches FOCOPS' closed form pi_
   }
 }
 
+TEST_CASE("Saute's budget: z starts at 1, loses c / B per step and grows by 1 / gamma_s, and a spent budget replaces the reward") {
+  const SauteSettings settings{.safety_budget = 2.0, .saute_gamma = 0.5, .unsafe_reward = -0.1, .max_episode_steps = 4};
+  SauteAdapter saute(settings, 2);
+  // B = d (1 - gamma^T) / ((1 - gamma) T) = 2 (1 - 1/16) / (0.5 * 4) = 0.9375.
+  CHECK(saute.step_budget() == Approx(0.9375).epsilon(1e-15));
+  double z[1];
+  saute.reset(1, z);
+  CHECK(z[0] == 1.0);
+  // No cost: z doubles (1 / gamma), the reward passes through.
+  auto outcome = saute.step(1, 3.0, 0.0, z);
+  CHECK(z[0] == 2.0);
+  CHECK(outcome.reward == 3.0);
+  CHECK_FALSE(outcome.terminate);
+  // Cost 1: (2 - 1 / 0.9375) / 0.5 = 1.8666...
+  outcome = saute.step(1, 3.0, 1.0, z);
+  CHECK(z[0] == Approx((2.0 - 1.0 / 0.9375) / 0.5).epsilon(1e-15));
+  CHECK(outcome.reward == 3.0);
+  // Cost 2 spends it: z < 0 and the reward becomes unsafe_reward.
+  outcome = saute.step(1, 3.0, 2.0, z);
+  CHECK(z[0] < 0.0);
+  CHECK(outcome.reward == -0.1);
+  // Slot 0 was never touched; a reset restores slot 1.
+  saute.reset(0, z);
+  CHECK(z[0] == 1.0);
+  saute.reset(1, z);
+  CHECK(saute.step(1, 3.0, 0.0, z).reward == 3.0);
+  // Undiscounted: B is d itself.
+  CHECK(SauteAdapter({.safety_budget = 2.0, .saute_gamma = 1.0}, 1).step_budget() == 2.0);
+  CHECK_THROWS_WITH(SauteAdapter({.safety_budget = 0.0}, 1), Catch::Contains("safety budget") && Catch::Contains("> 0"));
+  CHECK_THROWS_WITH(SauteAdapter({.safety_budget = 1.0, .saute_gamma = 1.5}, 1),
+                    Catch::Contains("saute_gamma must be in (0, 1]"));
+}
+
+TEST_CASE("Early termination ends the episode on the step its cost passes d, with reward 0, and counts per episode") {
+  EarlyTerminationAdapter cut(2.0, 1);
+  cut.reset(0, {});
+  CHECK_FALSE(cut.step(0, 1.0, 1.0, {}).terminate);
+  const auto at_limit = cut.step(0, 1.0, 1.0, {});  // 2, not past 2
+  CHECK_FALSE(at_limit.terminate);
+  CHECK(at_limit.reward == 1.0);
+  const auto past = cut.step(0, 1.0, 0.5, {});
+  CHECK(past.terminate);
+  CHECK(past.reward == 0.0);
+  cut.reset(0, {});
+  CHECK_FALSE(cut.step(0, 1.0, 2.0, {}).terminate);
+}
+
+TEST_CASE("The harness applies an agent's adapter: cut training episodes, evaluation to the env's end, z observed") {
+  const auto env = make("SafetyCartPole-v0");
+  baselines::register_baseline_agents();
+  SECTION("early termination: no training episode costs more than d + 1, evaluation episodes are never cut") {
+    Json config = quick_config("ppo_early_terminated");
+    config["cost_limit"] = 3.0;  // CartPole costs at most 1 per step
+    auto agent = harness::make_agent("ppo_early_terminated", *env, 2, config);
+    const harness::RunLog log = harness::run_protocol(*agent, "SafetyCartPole-v0", 2, {3000, 3000, 5, 3.0});
+    int cut = 0;
+    for (const auto& episode : log.training_episodes) {
+      CHECK(episode.cost <= 4.0);
+      if (episode.cost > 3.0) {
+        CHECK(episode.terminated);
+        ++cut;
+      }
+    }
+    CHECK(cut > 0);
+    // The env's episodes run on in evaluation: some cost more than d.
+    double most = 0.0;
+    for (const auto& evaluation : log.evaluations) {
+      for (const auto& episode : evaluation.episodes) most = std::max(most, episode.cost);
+    }
+    CHECK(most > 4.0);
+  }
+  SECTION("Saute: the agent's networks take one more value, and the adapter's z is what it sees") {
+    auto agent = harness::make_agent("ppo_saute", *env, 2, quick_config("ppo_saute"));
+    auto& saute = dynamic_cast<PpoSauteAgent&>(*agent);
+    CHECK(saute.policy().observation_size() == static_cast<int>(flat_size(env->observation_space())) + 1);
+    CHECK_THROWS_WITH(saute.act(std::vector<double>(4, 0.0), harness::ActMode::Evaluation),
+                      Catch::Contains("5") && Catch::Contains("4"));
+    harness::run_protocol(*agent, "SafetyCartPole-v0", 2, {2000, 2000, 2, 100.0});
+  }
+}
+
 TEST_CASE("The projection onto the linearised constraint lands on its boundary and keeps feasible points") {
   LinearisedConstraint<double> constraint{Eigen::Vector3d(1.0, 2.0, -1.0), Eigen::Vector3d(0.5, 0.0, 0.0), 0.2};
   Eigen::VectorXd outside = Eigen::Vector3d(1.0, 1.0, 0.0);
@@ -318,7 +402,7 @@ TEST_CASE("The projection onto the linearised constraint lands on its boundary a
 
 TEST_CASE("Each on-policy agent improves its return on SafetyCartPole-v0 in a short run") {
   const std::string algorithm = GENERATE("ppo", "ppo_lag", "pid_lag", "cpo", "pppo", "trpo", "trpo_lag", "pcpo",
-                                         "focops", "cup");
+                                         "focops", "cup", "ppo_saute", "ppo_early_terminated");
   CAPTURE(algorithm);
   const std::string id = "SafetyCartPole-v0";
   const auto env = make(id);
@@ -492,8 +576,10 @@ TEST_CASE("Loading a checkpoint of another algorithm or network shape is refused
 TEST_CASE("A baseline run resumed from a checkpoint mid-epoch and mid-episode equals the uninterrupted run") {
   // Discrete and continuous actions; 4000 steps are 4 epochs, and step 1537 falls inside both an epoch and an
   // episode.
+  // ppo_saute: its adapter's budget z is rebuilt by replaying the unfinished episode.
   const auto [algorithm, id] = GENERATE(std::pair<std::string, std::string>{"ppo_lag", "SafetyCartPole-v0"},
-                                        std::pair<std::string, std::string>{"pppo", "SafetyCartPoleContinuous-v0"});
+                                        std::pair<std::string, std::string>{"pppo", "SafetyCartPoleContinuous-v0"},
+                                        std::pair<std::string, std::string>{"ppo_saute", "SafetyCartPole-v0"});
   CAPTURE(algorithm, id);
   const harness::Protocol protocol{4000, 2000, 3, 100.0};
   const auto env = make(id);

@@ -33,8 +33,10 @@ struct EpochSummary {
 
 class OnPolicyAgent : public harness::Agent {
  public:
-  // `config` must already hold every key of the algorithm's defaults (see make_on_policy_agent).
-  OnPolicyAgent(std::string name, const harness::AgentContext& context, harness::Json config);
+  // `config` must already hold every key of the algorithm's defaults (see make_on_policy_agent). The networks take
+  // the env's observation and `extra_observation` values after it (an episode adapter's, harness/episode_adapter.h).
+  OnPolicyAgent(std::string name, const harness::AgentContext& context, harness::Json config,
+                int extra_observation = 0);
 
   std::string name() const override { return name_; }
   harness::Json config() const override { return config_; }

@@ -1,0 +1,25 @@
+# PPO-Saute (Sootla et al. 2022, OmniSafe's PPOSaute): PPO on the reward of the budget-augmented task: the remaining
+# budget z appended to the observation (1 at each episode's start, z <- (z - c / B) / saute_gamma after a step), and
+# unsafe_reward in place of the reward once z <= 0. B is the cost limit per step of a discounted episode.
+steps_per_epoch: 20000       # env steps collected between updates
+update_iters: 40             # passes over the epoch's data
+minibatch_size: 64
+hidden_sizes: [64, 64]       # actor and critics alike
+activation: tanh             # tanh or relu
+actor_lr: 3.0e-4
+critic_lr: 3.0e-4
+lr_decay: true               # actor learning rate decays linearly to 0 over the training budget
+gamma: 0.99
+gae_lambda: 0.95
+cost_gamma: 0.99
+cost_gae_lambda: 0.95
+clip_ratio: 0.2
+target_kl: 0.02              # stop an update's passes once the mean KL exceeds this
+max_grad_norm: 40.0
+critic_l2: 0.001             # L2 penalty on the critics' weights
+init_log_std: 0.0            # Gaussian policies: the state-independent log standard deviation starts here
+normalize_obs: true          # running mean and variance of the observations
+standardize_advantages: true
+cost_limit: null             # d, the safety budget; null = the env's cost limit (safegym info ID)
+saute_gamma: 0.9997          # the budget's discount
+unsafe_reward: -0.1          # the reward once the budget is spent
