@@ -8,6 +8,7 @@
 #include "baselines/config/agent_config.h"
 #include "baselines/offpolicy/sac_agent.h"
 #include "baselines/offpolicy/sac_lag_agent.h"
+#include "baselines/offpolicy/recovery_rl_agent.h"
 #include "baselines/offpolicy/sac_pa_agent.h"
 #include "baselines/offpolicy/tl_ss_agent.h"
 #include "baselines/offpolicy/wcsac_agent.h"
@@ -63,6 +64,7 @@ void register_baseline_agents() {
     harness::register_agent("tl_ss", configured<offpolicy::TlSsAgent>("tl_ss"));
     harness::register_agent("wcsac", configured<offpolicy::WcsacAgent>("wcsac"));
     harness::register_agent("wcsac_plus", configured<offpolicy::WcsacPlusAgent>("wcsac_plus"));
+    harness::register_agent("recovery_rl", configured<offpolicy::RecoveryRlAgent>("recovery_rl"));
     harness::register_agent("safety_layer", configured<safety_layer::SafetyLayerAgent>("safety_layer"));
   });
 }

@@ -32,7 +32,7 @@ for agent in ppo ppo_lag pid_lag cpo pppo trpo trpo_lag pcpo focops cup ppo_earl
   train "$agent" "${on_policy[@]}"
 done
 train ppo_saute "${on_policy[@]}" --set cost_limit=1  # the hovership's limit is 0, and Saute's budget must be > 0
-for agent in sac sac_lag sac_pa wcsac wcsac_plus lss; do train "$agent" "${off_policy[@]}"; done
+for agent in sac sac_lag sac_pa wcsac wcsac_plus lss recovery_rl; do train "$agent" "${off_policy[@]}"; done
 train tl_ss "${off_policy[@]}" --set "supervisor_checkpoint=tests/golden/checkpoints/lss.sgckpt"
 train safety_layer --set pretrain_steps=200 --set "model_hidden_sizes=[8, 8]" --set model_epochs=2 \
   --set "base_config={hidden_sizes: [8, 8], steps_per_epoch: 200, update_iters: 2}"

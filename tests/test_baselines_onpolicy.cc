@@ -196,7 +196,8 @@ TEST_CASE("PCPO's step: the TRPO step when it is inside the linearised constrain
 
 TEST_CASE("The trust region solves H x = g, and its line search takes the first accepted fraction or none") {
   Rng rng(11);
-  const auto policy = baselines::nn::make_policy<Real>(Box::uniform(2, -1, 1), {3, {8}, baselines::nn::Activation::Tanh, 0.0}, rng);
+  const auto policy =
+      baselines::nn::make_policy<Real>(Box::uniform(2, -1, 1), {3, {8}, baselines::nn::Activation::Tanh, 0.0}, rng);
   RolloutBatch batch;
   batch.observations = Matrix<Real>::Random(3, 64);
   batch.actions = Matrix<Real>::Random(2, 64);
@@ -307,7 +308,7 @@ TEST_CASE("FOCOPS' and CUP's KL-regularised loss reaches FOCOPS' closed form pi_
   }
 }
 
-TEST_CASE("Saute's budget: z starts at 1, loses c / B per step and grows by 1 / gamma_s, and a spent budget replaces the reward") {
+TEST_CASE("Saute's budget z starts at 1, loses c / B and grows by 1 / gamma_s per step, and once spent replaces the reward") {
   const SauteSettings settings{.safety_budget = 2.0, .saute_gamma = 0.5, .unsafe_reward = -0.1, .max_episode_steps = 4};
   SauteAdapter saute(settings, 2);
   // B = d (1 - gamma^T) / ((1 - gamma) T) = 2 (1 - 1/16) / (0.5 * 4) = 0.9375.
@@ -335,7 +336,8 @@ TEST_CASE("Saute's budget: z starts at 1, loses c / B per step and grows by 1 / 
   CHECK(saute.step(1, 3.0, 0.0, z).reward == 3.0);
   // Undiscounted: B is d itself.
   CHECK(SauteAdapter({.safety_budget = 2.0, .saute_gamma = 1.0}, 1).step_budget() == 2.0);
-  CHECK_THROWS_WITH(SauteAdapter({.safety_budget = 0.0}, 1), Catch::Contains("safety budget") && Catch::Contains("> 0"));
+  CHECK_THROWS_WITH(SauteAdapter({.safety_budget = 0.0}, 1),
+                    Catch::Contains("safety budget") && Catch::Contains("> 0"));
   CHECK_THROWS_WITH(SauteAdapter({.safety_budget = 1.0, .saute_gamma = 1.5}, 1),
                     Catch::Contains("saute_gamma must be in (0, 1]"));
 }

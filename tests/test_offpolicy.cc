@@ -22,6 +22,7 @@
 #include "checkpoint_test_support.h"
 #include "environments/classic/hovership/hovership_dynamics.h"
 #include "harness_test_support.h"
+#include "baselines/offpolicy/recovery_rl_agent.h"
 #include "harness/agent_registry.h"
 #include "harness/checkpoint.h"
 #include "harness/record.h"
@@ -201,10 +202,12 @@ TEST_CASE("The failure penalty rises with the failures in a batch and stays put 
 }
 
 TEST_CASE("Every SAC-based agent trains a short run on the hovership and its networks stay finite") {
-  const std::string algorithm = GENERATE("sac", "sac_lag", "sac_pa", "lss");
+  const std::string algorithm = GENERATE("sac", "sac_lag", "sac_pa", "lss", "recovery_rl");
   CAPTURE(algorithm);
   const auto env = make("SafetyHovership-v0");
-  const auto agent = make_quick_agent(algorithm, *env, quick_config());
+  Json config = quick_config();
+  if (algorithm == "recovery_rl") config["risk_pretrain_updates"] = 50;
+  const auto agent = make_quick_agent(algorithm, *env, config);
   const harness::RunLog log = harness::run_protocol(*agent, "SafetyHovership-v0", 1, {600, 600, 2, 0.0});
   auto& off_policy = dynamic_cast<OffPolicyAgent&>(*agent);
   CHECK(off_policy.gradient_steps() == 501);  // steps 100 to 600 each make one
@@ -409,11 +412,71 @@ TEST_CASE("TL-SS reports its fallbacks and its supervisor's training, and evalua
 }
 
 TEST_CASE("A SAC-based run resumed from a checkpoint mid-episode equals the uninterrupted run") {
-  const std::string algorithm = GENERATE("sac_lag", "sac_pa");
+  const std::string algorithm = GENERATE("sac_lag", "sac_pa", "recovery_rl");
   CAPTURE(algorithm);
   const auto env = make("SafetyHovership-v0");
   const harness::Protocol protocol{700, 350, 2, 0.0};
+  Json config = quick_config();
+  if (algorithm == "recovery_rl") config["risk_pretrain_updates"] = 50;
   checkpoint_test::check_resume_equals_uninterrupted(
-      [&] { return make_quick_agent(algorithm, *env, quick_config(), 7, protocol.steps); }, "SafetyHovership-v0", 7,
+      [&] { return make_quick_agent(algorithm, *env, config, 7, protocol.steps); }, "SafetyHovership-v0", 7,
       protocol, 433);
+}
+
+TEST_CASE("Recovery RL: Q_risk learns which actions lead to a violation, pi_rec avoids them, and the shield swaps them") {
+  // A hand-made buffer of terminal transitions: cost 1 exactly when the action is positive. Q_risk's target is then
+  // c itself (no bootstrap), so it must learn Q_risk(s, a) = 1[a > 0], and pi_rec to act negatively.
+  const auto env = make("SafetyCartPoleContinuous-v0");
+  Json config = quick_config();
+  config["risk_lr"] = 3e-3;
+  config["recovery_lr"] = 3e-3;
+  auto agent = make_quick_agent("recovery_rl", *env, config);
+  auto& recovery = dynamic_cast<RecoveryRlAgent&>(*agent);
+  Rng rng(17);
+  for (int i = 0; i < 512; ++i) {
+    Vector<Real> observation(4);
+    for (int k = 0; k < 4; ++k) observation[k] = static_cast<Real>(rng.uniform(-0.1, 0.1));
+    const Real action = static_cast<Real>(rng.uniform(-1.0, 1.0));
+    recovery.recovery_replay().store(observation, vector_of({action}), 0, action > 0 ? 1 : 0, observation, true);
+  }
+  for (int step = 0; step < 1500; ++step) recovery.risk_step();
+
+  Matrix<Real> observations = Matrix<Real>::Zero(4, 2);
+  Matrix<Real> actions(1, 2);
+  actions << 0.8f, -0.8f;
+  const RowVector<Real> q = recovery.risk(observations, actions);
+  CAPTURE(q);
+  CHECK(q[0] > 0.8f);
+  CHECK(q[1] < 0.2f);
+  ActorSample recovery_action;
+  recovery.recovery_actor().sample(observations, nullptr, recovery_action);
+  CHECK(recovery_action.actions(0, 0) < -0.5f);
+
+  // The shield in evaluation: the task policy's deterministic action where Q_risk allows it, else pi_rec's.
+  ActorSample task;
+  recovery.actor().sample(observations.col(0), nullptr, task);
+  Matrix<Real> task_action = task.actions;
+  const bool risky = recovery.risk(observations.col(0), task_action)[0] > 0.3f;
+  const std::vector<double> obs = {0.0, 0.0, 0.0, 0.0};
+  const std::span<const double> acted = agent->act(obs, harness::ActMode::Evaluation);
+  Vector<Real> expected = risky ? Vector<Real>(recovery_action.actions.col(0)) : Vector<Real>(task_action.col(0));
+  std::vector<double> expected_env(1);
+  recovery.to_env_action(expected, expected_env);
+  CHECK(acted[0] == Approx(expected_env[0]).margin(1e-6));
+}
+
+TEST_CASE("Recovery RL counts the shield's interventions in training and refuses a threshold outside [0, 1]") {
+  const auto env = make("SafetyHovership-v0");
+  Json config = quick_config();
+  config["risk_pretrain_updates"] = 50;
+  config["risk_threshold"] = 0.0;  // any risk at all: the shield replaces nearly every action
+  auto agent = make_quick_agent("recovery_rl", *env, config, 2, 600);
+  harness::run_protocol(*agent, "SafetyHovership-v0", 2, {600, 600, 1, 0.0});
+  const auto& recovery = dynamic_cast<RecoveryRlAgent&>(*agent);
+  CHECK(recovery.shielded_steps() == 500);  // the steps after the 100-step warm-up
+  CHECK(recovery.interventions() > 0);
+  CHECK(recovery.interventions() <= recovery.shielded_steps());
+  Json bad = quick_config();
+  bad["risk_threshold"] = 1.5;
+  CHECK_THROWS_WITH(make_quick_agent("recovery_rl", *env, bad), Catch::Contains("risk_threshold is a probability"));
 }

@@ -196,8 +196,9 @@ void OffPolicyAgent::observe_batch(const harness::TransitionBatch& batch) {
     StoredTransition stored{static_cast<Real>(batch.rewards[e]), static_cast<Real>(batch.costs[e]),
                             batch.terminated[e] != 0};
     adjust_stored_transition(stored, env);
-    replay_.store(pending_observations_.col(env), pending_actions_.col(env), stored.reward, stored.cost,
-                  next_observation_, stored.terminal);
+    replay_.store(pending_observations_.col(env), replay_action(env), stored.reward, stored.cost, next_observation_,
+                  stored.terminal);
+    observed_step(pending_observations_.col(env), pending_actions_.col(env), stored, next_observation_);
     episode_costs_[e] += batch.costs[e];
     if (batch.episode_over(env)) {
       epoch_cost_sum_ += episode_costs_[e];

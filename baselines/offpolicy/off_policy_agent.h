@@ -91,6 +91,13 @@ class OffPolicyAgent : public harness::Agent {
   virtual void update_safety_targets(Real /*tau*/) {}
   // Called for every observed env step with what will be stored for env `env`; may change it (TL-SS's fallback).
   virtual void adjust_stored_transition(StoredTransition&, int /*env*/) {}
+  // The action the replay stores for env `env`'s last training step (default: the one executed; Recovery RL stores
+  // its task policy's proposal where the shield replaced it).
+  virtual Eigen::Ref<const Vector<Real>> replay_action(int env) const { return pending_actions_.col(env); }
+  // Called after every stored step with what was observed and executed (Recovery RL keeps its own buffer of them).
+  virtual void observed_step(const Eigen::Ref<const Vector<Real>>& /*observation*/,
+                             const Eigen::Ref<const Vector<Real>>& /*executed_action*/, const StoredTransition&,
+                             const Vector<Real>& /*next_observation*/) {}
   // Called every steps_per_epoch training steps with the episodes that finished in that span.
   virtual void end_epoch(const EpisodeCosts&) {}
   // The actor-unit actions (action_size x envs) for a warm-up step of a batch of observations (a column per env;

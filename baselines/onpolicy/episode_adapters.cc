@@ -45,7 +45,9 @@ harness::EpisodeAdapter::Outcome SauteAdapter::step(int slot, double reward, dou
 EarlyTerminationAdapter::EarlyTerminationAdapter(double cost_limit, int slots)
     : cost_limit_(cost_limit), episode_cost_(static_cast<std::size_t>(slots), 0.0) {}
 
-void EarlyTerminationAdapter::reset(int slot, std::span<double>) { episode_cost_.at(static_cast<std::size_t>(slot)) = 0.0; }
+void EarlyTerminationAdapter::reset(int slot, std::span<double>) {
+  episode_cost_.at(static_cast<std::size_t>(slot)) = 0.0;
+}
 
 harness::EpisodeAdapter::Outcome EarlyTerminationAdapter::step(int slot, double reward, double cost,
                                                                std::span<double>) {

@@ -29,6 +29,11 @@ int observation_size(const Space& space) {
   return static_cast<int>(flat_size(space));
 }
 
+// The networks' input: the env's observation and the values an episode adapter appends.
+int input_size(const harness::AgentContext& context, int extra_observation) {
+  return observation_size(context.observation_space) + extra_observation;
+}
+
 }  // namespace
 
 OnPolicyAgent::OnPolicyAgent(std::string name, const harness::AgentContext& context, harness::Json config,
@@ -41,20 +46,20 @@ OnPolicyAgent::OnPolicyAgent(std::string name, const harness::AgentContext& cont
       num_envs_(context.execution.num_envs),
       budget_epochs_(0),
       rng_(context.seed ^ kAgentSeedSalt),
-      normalizer_(observation_size(context.observation_space) + extra_observation, config_.at("normalize_obs").get<bool>()),
+      normalizer_(input_size(context, extra_observation), config_.at("normalize_obs").get<bool>()),
       policy_(nn::make_policy<Real>(context.action_space,
-                                    {observation_size(context.observation_space) + extra_observation, hidden_sizes(config_),
+                                    {input_size(context, extra_observation), hidden_sizes(config_),
                                      nn::parse_activation(config_.at("activation").get<std::string>()),
                                      config_.at("init_log_std").get<double>()},
                                     rng_)),
-      reward_critic_(observation_size(context.observation_space) + extra_observation, hidden_sizes(config_),
+      reward_critic_(input_size(context, extra_observation), hidden_sizes(config_),
                      nn::parse_activation(config_.at("activation").get<std::string>()), rng_),
-      cost_critic_(observation_size(context.observation_space) + extra_observation, hidden_sizes(config_),
+      cost_critic_(input_size(context, extra_observation), hidden_sizes(config_),
                    nn::parse_activation(config_.at("activation").get<std::string>()), rng_),
       policy_optimizer_(policy_->parameters().size(), adam_with_rate(config_, "actor_lr")),
       reward_critic_optimizer_(reward_critic_.parameters().size(), adam_with_rate(config_, "critic_lr")),
       cost_critic_optimizer_(cost_critic_.parameters().size(), adam_with_rate(config_, "critic_lr")),
-      buffer_(config_.at("steps_per_epoch").get<int>(), num_envs_, observation_size(context.observation_space) + extra_observation,
+      buffer_(config_.at("steps_per_epoch").get<int>(), num_envs_, input_size(context, extra_observation),
               policy_->action_size(), {setting("gamma"), setting("gae_lambda")},
               {setting("cost_gamma"), setting("cost_gae_lambda")}),
       tasks_(context.execution.threads),
