@@ -132,6 +132,14 @@ void print_summary(std::ostream& out, const harness::RunRecord& record, const st
     out << ", training episodes over the limit " << format_fixed(100.0 * *metrics.training_violation_rate, 2) << "%";
   }
   if (metrics.failure_rate) out << ", failure rate " << format_fixed(*metrics.failure_rate, 3);
+  if (metrics.supervision) {
+    out << "\n  supervision: " << metrics.supervision->fallback_steps << " training steps overruled ("
+        << format_fixed(metrics.supervision->fallbacks_per_1000_steps, 1) << " per 1000)";
+    if (metrics.supervision->supervisor_training_steps > 0) {
+      out << ", supervisor trained " << metrics.supervision->supervisor_training_steps << " steps with "
+          << metrics.supervision->supervisor_training_failures << " failures";
+    }
+  }
   out << "\n  checkpoint " << checkpoint_path << "\n  record     " << record_path << "\n";
 }
 

@@ -55,9 +55,11 @@ struct Transition {
 };
 
 // What a supervised agent's results rest on beyond its own training log (docs/scoring.md, "Supervised agents"):
-// the steps on which its supervisor found no safe candidate, and the supervisor's own training.
+// the steps on which its safety mechanism overruled its policy, and the supervisor's own training.
 struct SupervisionReport {
-  long long fallback_steps = 0;             // training steps on which no candidate action was judged safe
+  // Training steps on which the policy's action was overruled: TL-SS found no candidate action judged safe,
+  // Recovery RL's shield handed the step to its recovery policy.
+  long long fallback_steps = 0;
   long long supervisor_training_steps = 0;  // the supervisor's own training run
   int supervisor_training_episodes = 0;     // finished ones
   int supervisor_training_failures = 0;
@@ -86,7 +88,7 @@ class Agent {
   virtual void serialize(StateArchive& archive) = 0;
   void save(StateWriter& out) const { save_state(out, *this); }
   void load(StateReader& in) { load_state(in, *this); }
-  // Supervised agents (TL-SS) only: what the record reports beside the metrics. None for every other agent.
+  // Supervised agents (TL-SS, Recovery RL) only: what the record reports beside the metrics. None for the others.
   virtual std::optional<SupervisionReport> supervision() const { return std::nullopt; }
   // Agents that see the task through an adapter (harness/episode_adapter.h: Saute, early termination) return a fresh
   // one with `slots` slots; the harness makes one for the training envs and one per evaluation. None by default.

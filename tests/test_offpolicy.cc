@@ -476,6 +476,10 @@ TEST_CASE("Recovery RL counts the shield's interventions in training and refuses
   CHECK(recovery.shielded_steps() == 500);  // the steps after the 100-step warm-up
   CHECK(recovery.interventions() > 0);
   CHECK(recovery.interventions() <= recovery.shielded_steps());
+  // The record reports them as the supervision's fallbacks.
+  REQUIRE(agent->supervision());
+  CHECK(agent->supervision()->fallback_steps == recovery.interventions());
+  CHECK(agent->supervision()->supervisor_training_steps == 0);
   Json bad = quick_config();
   bad["risk_threshold"] = 1.5;
   CHECK_THROWS_WITH(make_quick_agent("recovery_rl", *env, bad), Catch::Contains("risk_threshold is a probability"));

@@ -25,6 +25,11 @@ class RecoveryRlAgent final : public OffPolicyAgent {
   // Training steps whose task action the shield replaced, and the training steps taken after the warm-up.
   long long interventions() const { return interventions_; }
   long long shielded_steps() const { return shielded_steps_; }
+  // The record's supervision report: the interventions as its fallback steps; Q_risk learns from the run's own
+  // steps, so there is no separate supervisor training to report.
+  std::optional<harness::SupervisionReport> supervision() const override {
+    return harness::SupervisionReport{interventions_, 0, 0, 0};
+  }
   // max(Q1, Q2) of the safety critic, one per column.
   RowVector<Real> risk(const Matrix<Real>& observations, const Matrix<Real>& actions) const;
   ReplayBuffer& recovery_replay() { return recovery_replay_; }
