@@ -34,16 +34,20 @@ std::unique_ptr<harness::Agent> agent_for(const std::string& algorithm, const st
 }
 
 // Small networks and epochs, so a short run makes several updates on every part of the agent.
+bool off_policy(const std::string& algorithm) { return algorithm == "sac_lag" || algorithm == "recovery_rl"; }
+
 Json quick_config(const std::string& algorithm) {
-  if (algorithm == "sac_lag") {
-    return {{"hidden_sizes", {16, 16}}, {"batch_size", 32}, {"start_steps", 100}, {"update_after", 100},
-            {"steps_per_epoch", 200}};
+  if (off_policy(algorithm)) {
+    Json config = {{"hidden_sizes", {16, 16}}, {"batch_size", 32}, {"start_steps", 100}, {"update_after", 100},
+                   {"steps_per_epoch", 200}};
+    if (algorithm == "recovery_rl") config["risk_pretrain_updates"] = 50;
+    return config;
   }
   return {{"steps_per_epoch", 400}, {"update_iters", 4}, {"minibatch_size", 50}, {"hidden_sizes", {16, 16}}};
 }
 
 std::string env_for(const std::string& algorithm) {
-  return algorithm == "sac_lag" ? "SafetyCartPoleContinuous-v0" : "SafetyCartPole-v0";
+  return off_policy(algorithm) ? "SafetyCartPoleContinuous-v0" : "SafetyCartPole-v0";
 }
 
 }  // namespace
@@ -109,7 +113,10 @@ TEST_CASE("an on-policy agent refuses an epoch that num_envs does not divide") {
 }
 
 TEST_CASE("a vectorised run depends on (seed, num_envs) only: 1 and 2 threads give the same log and agent bits") {
-  const std::string algorithm = GENERATE(as<std::string>{}, "ppo_lag", "cpo", "sac_lag");
+  // recovery_rl: its safety learners run beside the reward critics as a parallel task; focops: the KL-regularised
+  // passes; ppo_saute: an episode adapter over 4 envs.
+  const std::string algorithm =
+      GENERATE(as<std::string>{}, "ppo_lag", "cpo", "sac_lag", "recovery_rl", "focops", "ppo_saute");
   const std::string id = env_for(algorithm);
   const harness::Protocol protocol{1200, 400, 2, 25.0, 4};
   DYNAMIC_SECTION(algorithm << " on " << id) {
