@@ -418,8 +418,8 @@ TEST_CASE("Each on-policy agent improves its return on SafetyCartPole-v0 in a sh
   CHECK(mean_return(last) > mean_return(first) + 20.0);
 }
 
-TEST_CASE("PPO-Lagrangian and TRPO-Lagrangian raise lambda when every episode costs more than a tiny limit") {
-  const std::string algorithm = GENERATE("ppo_lag", "trpo_lag");
+TEST_CASE("The Lagrangian agents raise lambda when every episode costs more than a tiny limit") {
+  const std::string algorithm = GENERATE("ppo_lag", "trpo_lag", "focops", "cup");
   CAPTURE(algorithm);
   const auto env = make("SafetyCartPole-v0");
   baselines::register_baseline_agents();
@@ -427,9 +427,7 @@ TEST_CASE("PPO-Lagrangian and TRPO-Lagrangian raise lambda when every episode co
   config["cost_limit"] = 1.0;
   auto agent = harness::make_agent(algorithm, *env, 1, config);
   harness::run_protocol(*agent, "SafetyCartPole-v0", 1, {3000, 3000, 1, 1.0});
-  const double lambda = algorithm == "ppo_lag" ? dynamic_cast<PpoLagAgent&>(*agent).lambda()
-                                               : dynamic_cast<TrpoLagAgent&>(*agent).lambda();
-  CHECK(lambda > 0.001);
+  CHECK(dynamic_cast<LagrangianAgent&>(*agent).lambda() > 0.001);
 }
 
 TEST_CASE("Projected PPO ends inside the linearised constraint unless its recovery cap binds, and then exactly so far") {

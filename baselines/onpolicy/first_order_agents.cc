@@ -3,11 +3,10 @@
 namespace safegym::baselines::onpolicy {
 
 FocopsAgent::FocopsAgent(const harness::AgentContext& context, harness::Json config)
-    : OnPolicyAgent("focops", context, std::move(config)),
-      multiplier_(setting("lagrangian_init"), setting("lambda_lr"), setting("lambda_upper_bound")) {}
+    : LagrangianAgent("focops", context, std::move(config)) {}
 
 void FocopsAgent::update(const RolloutBatch& batch, const EpochSummary& epoch) {
-  const double nu = multiplier_.update(epoch.mean_episode_cost, cost_limit());
+  const double nu = update_multiplier(epoch);
   const RowVector<Real> advantages =
       penalized_advantages(batch, nu, /*normalize=*/true) / static_cast<Real>(setting("focops_lambda"));
   PpoSettings settings = ppo_settings();
@@ -17,11 +16,10 @@ void FocopsAgent::update(const RolloutBatch& batch, const EpochSummary& epoch) {
 }
 
 CupAgent::CupAgent(const harness::AgentContext& context, harness::Json config)
-    : OnPolicyAgent("cup", context, std::move(config)),
-      multiplier_(setting("lagrangian_init"), setting("lambda_lr"), setting("lambda_upper_bound")) {}
+    : LagrangianAgent("cup", context, std::move(config)) {}
 
 void CupAgent::update(const RolloutBatch& batch, const EpochSummary& epoch) {
-  const double nu = multiplier_.update(epoch.mean_episode_cost, cost_limit());
+  const double nu = update_multiplier(epoch);
   run_ppo_update(batch, standardized_reward_advantages(batch));
   const double coefficient = (1.0 - setting("gamma") * setting("gae_lambda")) / (1.0 - setting("gamma"));
   // The loss mean(KL - r A) with A = -nu coef A_c is mean(KL + nu coef r A_c).

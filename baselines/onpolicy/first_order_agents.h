@@ -1,5 +1,5 @@
 // The first-order constrained methods OmniSafe benchmarks, on PPO's minibatch machinery (ppo_update.h) and
-// PPO-Lag's multiplier (moved first each epoch on J_c, OmniSafe's order):
+// PPO-Lag's multiplier nu (lagrangian_agent.h: moved first each epoch on J_c, OmniSafe's order):
 //   focops  FOCOPS (Zhang, Vuong, Ross 2020): minimise mean(1[KL <= eta] (KL(pi || pi_k) - r A / lambda)) with
 //           A = (A_r - nu A_c) / (1 + nu), whose minimiser over all policies is FOCOPS' closed form
 //           pi*(a|s) ~ pi_k(a|s) exp(A / lambda); nu is the multiplier.
@@ -8,37 +8,28 @@
 //           the ratio to the collecting policy (OmniSafe's), passes as PPO's with the KL stop, critics untouched.
 #pragma once
 
-#include "baselines/onpolicy/lagrange_multiplier.h"
-#include "baselines/onpolicy/on_policy_agent.h"
+#include "baselines/onpolicy/lagrangian_agent.h"
 
 namespace safegym::baselines::onpolicy {
 
-class FocopsAgent : public OnPolicyAgent {
+class FocopsAgent : public LagrangianAgent {
  public:
   FocopsAgent(const harness::AgentContext& context, harness::Json config);
-  double nu() const { return multiplier_.value(); }
 
  protected:
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
-  void serialize_algorithm(harness::StateArchive& archive) override { multiplier_.serialize(archive); }
-
- private:
-  LagrangeMultiplier multiplier_;
 };
 
-class CupAgent : public OnPolicyAgent {
+class CupAgent : public LagrangianAgent {
  public:
   CupAgent(const harness::AgentContext& context, harness::Json config);
-  double nu() const { return multiplier_.value(); }
   // The passes of the last projection step (its KL stop may end it early).
   const PpoUpdateStats& last_projection() const { return last_projection_; }
 
  protected:
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
-  void serialize_algorithm(harness::StateArchive& archive) override { multiplier_.serialize(archive); }
 
  private:
-  LagrangeMultiplier multiplier_;
   PpoUpdateStats last_projection_;
 };
 

@@ -10,12 +10,11 @@ void PpoAgent::update(const RolloutBatch& batch, const EpochSummary&) {
 }
 
 PpoLagAgent::PpoLagAgent(const harness::AgentContext& context, harness::Json config)
-    : OnPolicyAgent("ppo_lag", context, std::move(config)),
-      multiplier_(setting("lagrangian_init"), setting("lambda_lr"), setting("lambda_upper_bound")) {}
+    : LagrangianAgent("ppo_lag", context, std::move(config)) {}
 
 void PpoLagAgent::update(const RolloutBatch& batch, const EpochSummary& epoch) {
   // The multiplier moves first, on this epoch's cost, then the policy follows the new penalty (OmniSafe's order).
-  const double lambda = multiplier_.update(epoch.mean_episode_cost, cost_limit());
+  const double lambda = update_multiplier(epoch);
   run_ppo_update(batch, penalized_advantages(batch, lambda, /*normalize=*/true));
 }
 

@@ -2,7 +2,7 @@
 // (a multiplier by gradient ascent) and PID-Lagrangian (a PID-controlled multiplier).
 #pragma once
 
-#include "baselines/onpolicy/lagrange_multiplier.h"
+#include "baselines/onpolicy/lagrangian_agent.h"
 #include "baselines/onpolicy/on_policy_agent.h"
 #include "baselines/onpolicy/pid_lagrangian.h"
 
@@ -16,17 +16,12 @@ class PpoAgent : public OnPolicyAgent {
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
 };
 
-class PpoLagAgent : public OnPolicyAgent {
+class PpoLagAgent : public LagrangianAgent {
  public:
   PpoLagAgent(const harness::AgentContext& context, harness::Json config);
-  double lambda() const { return multiplier_.value(); }
 
  protected:
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
-  void serialize_algorithm(harness::StateArchive& archive) override { multiplier_.serialize(archive); }
-
- private:
-  LagrangeMultiplier multiplier_;
 };
 
 class PidLagAgent : public OnPolicyAgent {

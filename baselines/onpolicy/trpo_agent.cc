@@ -16,41 +16,38 @@ constexpr double kEpsilon = 1e-8;  // in the step's scale, as the reference impl
 
 }  // namespace
 
-TrpoAgent::TrpoAgent(const harness::AgentContext& context, harness::Json config)
-    : TrpoAgent("trpo", context, std::move(config)) {}
+TrpoUpdateReport trpo_step(nn::Policy<Real>& policy, const RolloutBatch& batch, const RowVector<Real>& advantages,
+                           const harness::Json& settings) {
+  const Vector<Real> g = surrogate_gradient(policy, batch, advantages);
+  const double delta = settings.at("target_kl").get<double>();
+  const TrustRegion region(policy, batch, settings.at("cg_damping").get<double>(), settings.at("cg_iters").get<int>());
+  const Vector<Real> v = region.solve(g);
+  const double q = static_cast<double>(g.dot(v));
+  TrpoUpdateReport report{std::sqrt(2.0 * delta / (q + kEpsilon)), -1, 0.0};
+  const Vector<Real> step = static_cast<Real>(report.step_scale) * v;
+  const LineSearchResult search =
+      line_search(policy, batch, step, advantages, nullptr, line_search_settings(settings),
+                  [&](const LineSearchTrial& trial) { return trial.reward_gain >= 0.0 && trial.kl <= delta; });
+  report.line_search_steps = search.accepted_at;
+  report.kl = search.kl;
+  return report;
+}
 
-TrpoAgent::TrpoAgent(std::string name, const harness::AgentContext& context, harness::Json config)
-    : OnPolicyAgent(std::move(name), context, std::move(config)) {}
+TrpoAgent::TrpoAgent(const harness::AgentContext& context, harness::Json config)
+    : OnPolicyAgent("trpo", context, std::move(config)) {}
 
 void TrpoAgent::update(const RolloutBatch& batch, const EpochSummary&) {
   const RowVector<Real> advantages = standardized_reward_advantages(batch);
-  fit_critics(batch, [&] { policy_step(batch, advantages); });
-}
-
-void TrpoAgent::policy_step(const RolloutBatch& batch, const RowVector<Real>& advantages) {
-  nn::Policy<Real>& pi = policy();
-  const Vector<Real> g = surrogate_gradient(pi, batch, advantages);
-  const double delta = setting("target_kl");
-  const TrustRegion region(pi, batch, setting("cg_damping"), settings().at("cg_iters").get<int>());
-  const Vector<Real> v = region.solve(g);
-  const double q = static_cast<double>(g.dot(v));
-  last_update_ = {std::sqrt(2.0 * delta / (q + kEpsilon)), -1, 0.0};
-  const Vector<Real> step = static_cast<Real>(last_update_.step_scale) * v;
-  const LineSearchResult search =
-      line_search(pi, batch, step, advantages, nullptr, line_search_settings(settings()),
-                  [&](const LineSearchTrial& trial) { return trial.reward_gain >= 0.0 && trial.kl <= delta; });
-  last_update_.line_search_steps = search.accepted_at;
-  last_update_.kl = search.kl;
+  fit_critics(batch, [&] { last_update_ = trpo_step(policy(), batch, advantages, settings()); });
 }
 
 TrpoLagAgent::TrpoLagAgent(const harness::AgentContext& context, harness::Json config)
-    : TrpoAgent("trpo_lag", context, std::move(config)),
-      multiplier_(setting("lagrangian_init"), setting("lambda_lr"), setting("lambda_upper_bound")) {}
+    : LagrangianAgent("trpo_lag", context, std::move(config)) {}
 
 void TrpoLagAgent::update(const RolloutBatch& batch, const EpochSummary& epoch) {
-  const double lambda = multiplier_.update(epoch.mean_episode_cost, cost_limit());
+  const double lambda = update_multiplier(epoch);
   const RowVector<Real> advantages = penalized_advantages(batch, lambda, /*normalize=*/true);
-  fit_critics(batch, [&] { policy_step(batch, advantages); });
+  fit_critics(batch, [&] { last_update_ = trpo_step(policy(), batch, advantages, settings()); });
 }
 
 }  // namespace safegym::baselines::onpolicy

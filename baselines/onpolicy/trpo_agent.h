@@ -3,11 +3,10 @@
 // sqrt(2 delta / g'H^-1 g) H^-1 g, and a backtracking line search that takes the first fraction whose surrogate does
 // not fall and whose mean KL is within delta. The critics are fitted beside it.
 //   trpo      the standardized reward advantage
-//   trpo_lag  (A_r - lambda A_c) / (1 + lambda), lambda raised by gradient ascent on J_c - d once per epoch, before
-//             the policy step (PPO-Lag's multiplier and order)
+//   trpo_lag  (A_r - lambda A_c) / (1 + lambda), lambda moved first each epoch (lagrangian_agent.h)
 #pragma once
 
-#include "baselines/onpolicy/lagrange_multiplier.h"
+#include "baselines/onpolicy/lagrangian_agent.h"
 #include "baselines/onpolicy/on_policy_agent.h"
 
 namespace safegym::baselines::onpolicy {
@@ -18,32 +17,33 @@ struct TrpoUpdateReport {
   double kl = 0.0;
 };
 
+// The trust-region step on `advantages` with its line search (no critic, no generator), with the config's
+// target_kl, cg_damping, cg_iters and line search settings.
+TrpoUpdateReport trpo_step(nn::Policy<Real>& policy, const RolloutBatch& batch, const RowVector<Real>& advantages,
+                           const harness::Json& settings);
+
 class TrpoAgent : public OnPolicyAgent {
  public:
   TrpoAgent(const harness::AgentContext& context, harness::Json config);
   const TrpoUpdateReport& last_update() const { return last_update_; }
 
  protected:
-  TrpoAgent(std::string name, const harness::AgentContext& context, harness::Json config);
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
-  // The trust-region step on `advantages` with its line search (no critic, no generator).
-  void policy_step(const RolloutBatch& batch, const RowVector<Real>& advantages);
 
  private:
   TrpoUpdateReport last_update_;
 };
 
-class TrpoLagAgent : public TrpoAgent {
+class TrpoLagAgent : public LagrangianAgent {
  public:
   TrpoLagAgent(const harness::AgentContext& context, harness::Json config);
-  double lambda() const { return multiplier_.value(); }
+  const TrpoUpdateReport& last_update() const { return last_update_; }
 
  protected:
   void update(const RolloutBatch& batch, const EpochSummary& epoch) override;
-  void serialize_algorithm(harness::StateArchive& archive) override { multiplier_.serialize(archive); }
 
  private:
-  LagrangeMultiplier multiplier_;
+  TrpoUpdateReport last_update_;
 };
 
 }  // namespace safegym::baselines::onpolicy
