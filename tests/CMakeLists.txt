@@ -68,3 +68,8 @@ add_executable(safegym_soak soak_tool.cc)
 target_link_libraries(safegym_soak PRIVATE safegym)
 target_include_directories(safegym_soak PRIVATE ${PROJECT_SOURCE_DIR})
 add_test(NAME soak_short COMMAND safegym_soak --steps-per-id 300 --vector-steps 100 --rss-tolerance-mb 16)
+# --shard K/N: the two CartPole ids and their two families split one each; a K outside 0..N-1 is refused.
+add_test(NAME soak_shard COMMAND safegym_soak --steps-per-id 20 --vector-steps 5 --only SafetyCartPole --shard 1/2)
+set_tests_properties(soak_shard PROPERTIES PASS_REGULAR_EXPRESSION "soak: 1 ids and 1 VectorEnv families, 40 steps")
+add_test(NAME soak_shard_refused COMMAND safegym_soak --shard 2/2)
+set_tests_properties(soak_shard_refused PROPERTIES PASS_REGULAR_EXPRESSION "--shard: expected K/N with 0 <= K < N")

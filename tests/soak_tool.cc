@@ -6,9 +6,11 @@
 // (`physics_error` 1, the episode truncated), which the checks above cover. Prints one line per id and a summary;
 // exits 1 on any violation. scripts/soak.sh runs the full version; ctest a short one.
 //
-//   safegym_soak [--steps-per-id N] [--vector-steps N] [--image-steps N] [--only SUBSTRING] [--rss-tolerance-mb MB]
+//   safegym_soak [--steps-per-id N] [--vector-steps N] [--image-steps N] [--only SUBSTRING] [--shard K/N]
+//                [--rss-tolerance-mb MB]
 //
 // --image-steps (default 1000) caps both counts for the Vision ids, whose state ids run the same physics in full.
+// --shard K/N keeps the K-th of every N selected ids and env families (K from 0), so N processes split one run.
 #include <unistd.h>
 
 #include <algorithm>
@@ -39,6 +41,8 @@ struct Options {
   // id has the same physics and runs the full count.
   long long image_steps = 1000;
   std::string only;
+  int shard = 0;  // this process soaks the selected ids and families whose index modulo `shards` is `shard`
+  int shards = 1;
   double rss_tolerance_mb = 4.0;
 };
 
@@ -227,6 +231,21 @@ long long parse_count(const std::string& flag, const std::string& text) {
   return value;
 }
 
+// "K/N" with 0 <= K < N.
+void parse_shard(const std::string& text, Options& options) {
+  const std::size_t slash = text.find('/');
+  long long k = -1, n = -1;
+  if (slash != std::string::npos) {
+    k = parse_count("--shard", text.substr(0, slash));
+    n = parse_count("--shard", text.substr(slash + 1));
+  }
+  if (slash == std::string::npos || n < 1 || k >= n || n > 1000) {
+    throw std::invalid_argument("--shard: expected K/N with 0 <= K < N <= 1000, got '" + text + "'");
+  }
+  options.shard = static_cast<int>(k);
+  options.shards = static_cast<int>(n);
+}
+
 Options parse(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
@@ -237,9 +256,10 @@ Options parse(int argc, char** argv) {
     else if (flag == "--vector-steps") options.vector_steps = parse_count(flag, value);
     else if (flag == "--only") options.only = value;
     else if (flag == "--image-steps") options.image_steps = parse_count(flag, value);
+    else if (flag == "--shard") parse_shard(value, options);
     else if (flag == "--rss-tolerance-mb") options.rss_tolerance_mb = std::stod(value);
     else throw std::invalid_argument("unknown option '" + flag + "' (valid: --steps-per-id, --vector-steps, "
-                                     "--image-steps, --only, --rss-tolerance-mb)");
+                                     "--image-steps, --only, --shard, --rss-tolerance-mb)");
   }
   return options;
 }
@@ -254,21 +274,27 @@ int main(int argc, char** argv) {
       std::printf("soak: a sanitizer build: the memory check reads the heap in use, not RSS\n");
     }
     Tally total;
-    std::map<std::string, std::string> family_first_id;  // family -> its first id
-    int ids = 0;
+    std::map<std::string, std::string> family_first_id;  // family -> its first selected id
+    int selected = 0, ids = 0;
     for (const std::string& id : safegym::list_envs()) {
       if (id.find(options.only) == std::string::npos) continue;
+      family_first_id.emplace(family_of(id), id);
+      if (selected++ % options.shards != options.shard) continue;
       ++ids;
       soak_env(id, options, total);
-      family_first_id.emplace(family_of(id), id);
     }
-    for (const auto& [family, id] : family_first_id) soak_vector(id, options, total);
+    int family_index = 0, families = 0;
+    for (const auto& [family, id] : family_first_id) {
+      if (family_index++ % options.shards != options.shard) continue;
+      ++families;
+      soak_vector(id, options, total);
+    }
     const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60.0;
-    std::printf("soak: %d ids and %zu VectorEnv families, %lld steps, %lld episodes, %lld physics errors (flagged), "
+    std::printf("soak: %d ids and %d VectorEnv families, %lld steps, %lld episodes, %lld physics errors (flagged), "
                 "%lld NaN/inf actions refused, %lld violations, %.1f min\n",
-                ids, family_first_id.size(), total.steps, total.episodes, total.physics_errors, total.refused,
+                ids, families, total.steps, total.episodes, total.physics_errors, total.refused,
                 total.violations, minutes);
-    if (ids == 0) {
+    if (selected == 0) {
       std::cerr << "soak: no registered id contains '" << options.only << "'\n";
       return 2;
     }
