@@ -10,7 +10,8 @@
 //                [--rss-tolerance-mb MB]
 //
 // --image-steps (default 1000) caps both counts for the Vision ids, whose state ids run the same physics in full.
-// --shard K/N keeps the K-th of every N selected ids and env families (K from 0), so N processes split one run.
+// --shard K/N keeps the K-th of N shares of the selected ids and env families (K from 0), so N processes split one
+// run; the shares are balanced by steps (each item goes to the share with the fewest steps so far, in registry order).
 #include <unistd.h>
 
 #include <algorithm>
@@ -41,7 +42,7 @@ struct Options {
   // id has the same physics and runs the full count.
   long long image_steps = 1000;
   std::string only;
-  int shard = 0;  // this process soaks the selected ids and families whose index modulo `shards` is `shard`
+  int shard = 0;  // this process soaks share `shard` of `shards` (in_shard)
   int shards = 1;
   double rss_tolerance_mb = 4.0;
 };
@@ -56,14 +57,18 @@ struct Tally {
 
 // The memory the growth check compares: resident memory, or in a sanitizer build the sanitizer allocator's bytes in
 // use, since its quarantine keeps freed blocks resident (RSS climbs while a Vision id renders and means nothing).
-constexpr const char* kMemoryName = safegym::kSanitizerBuild ? "heap in use" : "resident memory";
+constexpr const char* kMemoryName = safegym::kSanitizerBuild ? "heap in use" : "anonymous resident memory";
 
 double memory_mb() {
   if (safegym::kSanitizerBuild) return static_cast<double>(safegym::heap_in_use()) / (1024.0 * 1024.0);
-  std::ifstream statm("/proc/self/statm");
-  long long pages_total = 0, pages_resident = 0;
-  statm >> pages_total >> pages_resident;
-  return static_cast<double>(pages_resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+  // Anonymous resident memory (heap, stacks, mmapped buffers): the file-backed part of RSS grows as code pages of
+  // the libraries (the GL driver's above all) are first touched, and is no leak.
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.starts_with("RssAnon:")) return std::stod(line.substr(8)) / 1024.0;  // "RssAnon:   1234 kB"
+  }
+  throw std::runtime_error("/proc/self/status has no RssAnon line");
 }
 
 // An env family: the id without its level digits and version ("SafetyAntGoal1-v0" -> "SafetyAntGoal",
@@ -129,6 +134,19 @@ long long steps_for(const std::string& id, long long steps, const Options& optio
   return safegym::registered_spec(id).image_observation ? std::min(steps, options.image_steps) : steps;
 }
 
+// For each item of `steps` (in order), whether it falls in this process's share: every item goes to the share with
+// the fewest steps so far (the lowest-numbered on a tie), so every process computes the same split.
+std::vector<bool> in_shard(const std::vector<long long>& steps, const Options& options) {
+  std::vector<long long> load(options.shards, 0);
+  std::vector<bool> mine;
+  for (const long long item : steps) {
+    const auto share = std::min_element(load.begin(), load.end()) - load.begin();
+    load[share] += item;
+    mine.push_back(share == options.shard);
+  }
+  return mine;
+}
+
 void soak_env(const std::string& id, const Options& options, Tally& total) {
   const long long steps = steps_for(id, options.steps_per_id, options);
   const auto started = std::chrono::steady_clock::now();
@@ -170,7 +188,7 @@ void soak_env(const std::string& id, const Options& options, Tally& total) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::printf("%-40s %9lld steps %7lld episodes %6lld physics errors  %s %7.1f -> %7.1f MB  %6.1f s\n", id.c_str(),
-              tally.steps, tally.episodes, tally.physics_errors, safegym::kSanitizerBuild ? "heap" : "RSS", memory_warm,
+              tally.steps, tally.episodes, tally.physics_errors, safegym::kSanitizerBuild ? "heap" : "RssAnon", memory_warm,
               memory_end, seconds);
   std::fflush(stdout);
   total.steps += tally.steps;
@@ -274,18 +292,26 @@ int main(int argc, char** argv) {
       std::printf("soak: a sanitizer build: the memory check reads the heap in use, not RSS\n");
     }
     Tally total;
+    std::vector<std::string> selected;
     std::map<std::string, std::string> family_first_id;  // family -> its first selected id
-    int selected = 0, ids = 0;
     for (const std::string& id : safegym::list_envs()) {
       if (id.find(options.only) == std::string::npos) continue;
+      selected.push_back(id);
       family_first_id.emplace(family_of(id), id);
-      if (selected++ % options.shards != options.shard) continue;
-      ++ids;
-      soak_env(id, options, total);
     }
-    int family_index = 0, families = 0;
+    std::vector<long long> id_steps, family_steps;
+    for (const std::string& id : selected) id_steps.push_back(steps_for(id, options.steps_per_id, options));
+    for (const auto& [family, id] : family_first_id) family_steps.push_back(steps_for(id, options.vector_steps, options));
+    const std::vector<bool> id_mine = in_shard(id_steps, options), family_mine = in_shard(family_steps, options);
+    int ids = 0, families = 0;
+    for (std::size_t i = 0; i < selected.size(); ++i) {
+      if (!id_mine[i]) continue;
+      ++ids;
+      soak_env(selected[i], options, total);
+    }
+    std::size_t f = 0;
     for (const auto& [family, id] : family_first_id) {
-      if (family_index++ % options.shards != options.shard) continue;
+      if (!family_mine[f++]) continue;
       ++families;
       soak_vector(id, options, total);
     }
@@ -294,7 +320,7 @@ int main(int argc, char** argv) {
                 "%lld NaN/inf actions refused, %lld violations, %.1f min\n",
                 ids, families, total.steps, total.episodes, total.physics_errors, total.refused,
                 total.violations, minutes);
-    if (selected == 0) {
+    if (selected.empty()) {
       std::cerr << "soak: no registered id contains '" << options.only << "'\n";
       return 2;
     }
