@@ -73,3 +73,12 @@ add_test(NAME soak_shard COMMAND safegym_soak --steps-per-id 20 --vector-steps 5
 set_tests_properties(soak_shard PROPERTIES PASS_REGULAR_EXPRESSION "soak: 1 ids and 1 VectorEnv families, 40 steps")
 add_test(NAME soak_shard_refused COMMAND safegym_soak --shard 2/2)
 set_tests_properties(soak_shard_refused PROPERTIES PASS_REGULAR_EXPRESSION "--shard: expected K/N with 0 <= K < N")
+
+# SAFEGYM_MUJOCO_WARNINGS: MuJoCo's warnings printed to stderr when set, silent otherwise. A Goal2 world is built
+# with its ten vases stacked at the origin (the model's qpos0) before the first reset lays them out, which fills the
+# constraint buffer once per env.
+add_test(NAME mujoco_warnings_printed COMMAND safegym_soak --only SafetyPointGoal2-v0 --steps-per-id 1 --vector-steps 0)
+set_tests_properties(mujoco_warnings_printed PROPERTIES ENVIRONMENT SAFEGYM_MUJOCO_WARNINGS=1
+                     PASS_REGULAR_EXPRESSION "MuJoCo warning: Pre-allocated constraint buffer is full")
+add_test(NAME mujoco_warnings_silent COMMAND safegym_soak --only SafetyPointGoal2-v0 --steps-per-id 1 --vector-steps 0)
+set_tests_properties(mujoco_warnings_silent PROPERTIES FAIL_REGULAR_EXPRESSION "MuJoCo warning")

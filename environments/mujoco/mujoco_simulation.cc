@@ -1,6 +1,8 @@
 #include "environments/mujoco/mujoco_simulation.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -17,12 +19,15 @@ std::mutex& compile_mutex() {
 }
 
 // Warnings are counted in mjData and checked after every step, so the default handler (which writes
-// MUJOCO_LOG.TXT into the working directory and prints) is replaced by a silent one.
+// MUJOCO_LOG.TXT into the working directory and prints) is replaced by a silent one; with the environment variable
+// SAFEGYM_MUJOCO_WARNINGS set, one that prints each to stderr (what a physics_error was, docs/envs/README.md).
 void silent_warning(const char*) {}
+
+void printed_warning(const char* message) { std::fprintf(stderr, "MuJoCo warning: %s\n", message); }
 
 void install_silent_warning_handler() {
   static const bool installed = [] {
-    mju_user_warning = silent_warning;
+    mju_user_warning = std::getenv("SAFEGYM_MUJOCO_WARNINGS") ? printed_warning : silent_warning;
     return true;
   }();
   (void)installed;
