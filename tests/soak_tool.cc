@@ -12,7 +12,6 @@
 // --image-steps (default 1000) caps both counts for the Vision ids, whose state ids run the same physics in full.
 // --shard K/N keeps the K-th of N shares of the selected ids and env families (K from 0), so N processes split one
 // run; the shares are balanced by steps (each item goes to the share with the fewest steps so far, in registry order).
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>

@@ -20,7 +20,7 @@ std::mutex& compile_mutex() {
 
 // Warnings are counted in mjData and checked after every step, so the default handler (which writes
 // MUJOCO_LOG.TXT into the working directory and prints) is replaced by a silent one; with the environment variable
-// SAFEGYM_MUJOCO_WARNINGS set, one that prints each to stderr (what a physics_error was, docs/envs/README.md).
+// SAFEGYM_MUJOCO_WARNINGS set, one that prints each to stderr (what a physics_error was; docs/api.md).
 void silent_warning(const char*) {}
 
 void printed_warning(const char* message) { std::fprintf(stderr, "MuJoCo warning: %s\n", message); }
