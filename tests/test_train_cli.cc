@@ -11,6 +11,7 @@
 #include "skip_test.h"
 #include "harness/agent_registry.h"
 #include "harness/checkpoint.h"
+#include "harness/record.h"
 #include "harness/training_session.h"
 #include "harness/zero_agent.h"
 
@@ -225,10 +226,9 @@ TEST_CASE("train killed with SIGKILL at several points and resumed each time wri
       ++kills;
       // Whatever the moment, the directory holds a whole checkpoint or none, never a part of one (the resume
       // below reads it). A kill before the first write leaves no directory at all: a slow start, as under a
-      // sanitizer, can take longer than the shortest delay.
-      if (fs::exists(killed)) {
-        for (const auto& entry : fs::directory_iterator(killed)) CHECK(entry.path().filename() != "record.json");
-      }
+      // sanitizer, can take longer than the shortest delay. A kill can also land after the record was written,
+      // while the summary prints: the record is then whole (the loop stops and the comparison below reads it).
+      if (fs::exists(killed + "/record.json")) CHECK_NOTHROW(safegym::harness::read_record(killed + "/record.json"));
     } else {
       REQUIRE(attempt.exit_code == 0);
     }
