@@ -27,12 +27,6 @@ SmoothingSettings smoothing_settings(const harness::Json& config) {
           config.at("smoothing_steps").get<int>()};
 }
 
-nn::AdamSettings adam(double learning_rate) {
-  nn::AdamSettings settings;
-  settings.learning_rate = learning_rate;
-  return settings;
-}
-
 }  // namespace
 
 WcsacAgent::WcsacAgent(const harness::AgentContext& context, harness::Json config)
