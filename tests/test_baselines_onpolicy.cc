@@ -587,5 +587,6 @@ TEST_CASE("A baseline run resumed from a checkpoint mid-epoch and mid-episode eq
   const harness::Protocol protocol{4000, 2000, 3, 100.0};
   const auto env = make(id);
   checkpoint_test::check_resume_equals_uninterrupted(
-      [&] { return make_quick_agent(algorithm, *env, 7, protocol.steps); }, id, 7, protocol, 1537);
+      [&, algorithm = algorithm] { return make_quick_agent(algorithm, *env, 7, protocol.steps); }, id, 7, protocol,
+      1537);  // algorithm by copy: clang 14 cannot capture a structured binding
 }

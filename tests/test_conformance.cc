@@ -470,7 +470,8 @@ TEST_CASE("malformed actions are rejected naming the env, changing nothing", "[c
 
   for (const auto& [what, action, fragments] : malformed) {
     INFO("malformed action: " << what);
-    require_rejected<std::invalid_argument>([&] { envs.probe->step(action); }, fragments);
+    require_rejected<std::invalid_argument>([&, &action = action] { envs.probe->step(action); },
+                                            fragments);  // &action =: clang 14 cannot capture a structured binding
     if (envs.step(actions.next()).ended()) envs.reset();
   }
 }
