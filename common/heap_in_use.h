@@ -8,8 +8,9 @@
 
 #include <cstddef>
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define SAFEGYM_SANITIZER_BUILD 1
+#include "common/sanitizer_build.h"
+
+#ifdef SAFEGYM_SANITIZER_BUILD
 // Declared in the sanitizers' allocator_interface.h, which gcc does not install.
 extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
 #endif

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Build the libFuzzer targets (tests/fuzz/, clang with ASan + UBSan) into BUILD_DIR (default build-fuzz/) and run
+# Build the libFuzzer targets (tests/fuzz/, clang with ASan + UBSan) into BUILD_DIR (default build-asan/, the build
+# scripts/test-sanitize.sh runs the tests in: scripts/lib/asan_build.sh; only the fuzz targets are built here) and run
 # each for SECONDS (default 60) from its committed seed corpus tests/fuzz/corpus/<target>/ (new inputs go to a
 # scratch copy; the committed corpus changes only by hand). Prints per target the executions and the result; a
 # crash, hang (over 10 s on one input), leak or sanitizer report fails the run and leaves the input as
@@ -9,17 +10,13 @@
 #   RUNS=1000000 scripts/fuzz.sh 7200
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build_dir="${BUILD_DIR:-$root/build-fuzz}"
+build_dir="${BUILD_DIR:-$root/build-asan}"
 seconds="${1:-60}"
 [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "$0: SECONDS must be a positive integer, got '$seconds'" >&2; exit 2; }
 shift || true
 [[ -z "${RUNS:-}" || "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "$0: RUNS must be a positive integer, got '$RUNS'" >&2; exit 2; }
-command -v clang++ >/dev/null || { echo "$0: clang++ is not installed (scripts/setup.sh installs clang)" >&2; exit 1; }
-mkdir -p "$build_dir"
-CC=clang CXX=clang++ cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSAFEGYM_FUZZ=ON \
-  -DSAFEGYM_BUILD_TESTS=OFF -DSAFEGYM_BUILD_BENCH=OFF -DSAFEGYM_WITH_PYTHON=OFF \
-  >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log" >&2; exit 1; }
+source "$root/scripts/lib/asan_build.sh"
+asan_build_configure "$root" "$build_dir"
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   for source in "$root"/tests/fuzz/fuzz_*.cc; do targets+=("$(basename "$source" .cc)"); done

@@ -24,7 +24,7 @@ packages=(
   python3-typing-extensions python3-cloudpickle  # python/tests: what the vendored Gymnasium imports
   python3-venv python3-setuptools python3-pip python3-wheel  # `pip install .` into a venv (python/tests)
   chromium fonts-dejavu-core   # test_leaderboard_browser: the leaderboard page in headless Chromium
-  clang libclang-rt-14-dev     # scripts/fuzz.sh: libFuzzer (gcc's ASan, UBSan and TSan come with g++)
+  clang libclang-rt-14-dev     # scripts/test-sanitize.sh and fuzz.sh: clang's ASan, UBSan and libFuzzer (TSan: g++'s)
 )
 
 missing=()

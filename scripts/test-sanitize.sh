@@ -1,18 +1,17 @@
 #!/usr/bin/env bash
-# The whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer (gcc's), halting on the first report,
-# with LeakSanitizer on. Builds into BUILD_DIR (default build-asan/) with the Python module and the benchmarks
-# off (their suites run in scripts/test.sh), -O1 and line-table debug info so reports name file and line.
-# Suppressions: tests/sanitizers/lsan.supp, third-party libraries only, each with its reason. docs/testing.md
-# gives the time this takes. Extra arguments go to ctest (e.g. -R test_checkpoint).
+# The whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer (clang's), halting on the first report,
+# with LeakSanitizer on. Builds into BUILD_DIR (default build-asan/), the build scripts/fuzz.sh then uses too
+# (scripts/lib/asan_build.sh: -O1 and line tables so reports name file and line; the Python module and the
+# benchmarks off, their suites run in scripts/test.sh). Suppressions: tests/sanitizers/lsan.supp, third-party
+# libraries only, each with its reason. docs/testing.md gives the time this takes. Extra arguments go to ctest
+# (e.g. -R test_checkpoint).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${BUILD_DIR:-$root/build-asan}"
 jobs="${JOBS:-$(nproc)}"
-mkdir -p "$build_dir"
+source "$root/scripts/lib/asan_build.sh"
 start=$(date +%s)
-cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DSAFEGYM_SANITIZE=address -DSAFEGYM_WITH_PYTHON=OFF \
-  -DSAFEGYM_BUILD_BENCH=OFF >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log" >&2; exit 1; }
+asan_build_configure "$root" "$build_dir"
 cmake --build "$build_dir" -j "$jobs"
 built=$(date +%s)
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=0:detect_leaks=1:detect_stack_use_after_return=0:strict_string_checks=1"

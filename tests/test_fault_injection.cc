@@ -15,6 +15,7 @@
 
 #include "harness_test_support.h"
 #include "skip_test.h"
+#include "common/sanitizer_build.h"
 
 namespace {
 
@@ -27,7 +28,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 // Under ASan the shim is preloaded ahead of the sanitizer's runtime, which ASan refuses unless told not to check.
-#if defined(__SANITIZE_ADDRESS__)
+#ifdef SAFEGYM_ASAN_BUILD
 const std::string kSanitizerOptions = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0\" ";
 #else
 const std::string kSanitizerOptions;

@@ -9,6 +9,7 @@
 
 #include "harness_test_support.h"
 #include "skip_test.h"
+#include "common/sanitizer_build.h"
 
 namespace {
 
@@ -167,7 +168,7 @@ TEST_CASE("sweep under mpirun with 2 ranks splits the grid and rank 0 builds the
     safegym::test::skip_test("mpirun is not installed (scripts/setup.sh installs openmpi-bin): the MPI sweep cannot run");
   }
   const std::string out = scratch.file("results");
-#if defined(__SANITIZE_ADDRESS__)
+#ifdef SAFEGYM_ASAN_BUILD
   // Open MPI's leaks at exit (tests/sanitizers/lsan.supp) come through code without frame pointers: the ranks
   // unwind every allocation fully so that the suppressions can match their stacks.
   const char* options = std::getenv("ASAN_OPTIONS");
