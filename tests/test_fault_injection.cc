@@ -27,7 +27,8 @@ using safegym::harness_test::ScratchDir;
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-// Under ASan the shim is preloaded ahead of the sanitizer's runtime, which ASan refuses unless told not to check.
+// Under an ASan whose runtime is a shared library (gcc's), the shim is preloaded ahead of it, which ASan refuses
+// unless told not to check; clang's runtime is linked into the program, and the option changes nothing there.
 #ifdef SAFEGYM_ASAN_BUILD
 const std::string kSanitizerOptions = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0\" ";
 #else
